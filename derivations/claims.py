@@ -1,0 +1,221 @@
+"""The claim record: one entry per checked statement of the paper, with a computed verdict.
+
+A verdict is never typed in: it is the outcome of a check in this module
+(`compare` for "printed form == derived form", `verdict_from` for statements
+checked some other way). The record is written to generated/claims.json.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import asdict, dataclass
+from typing import Iterable, Mapping
+
+import mpmath
+import sympy as sp
+
+CONFIRMED = "confirmed"
+ERRATUM = "erratum"
+DOMAIN_RESTRICTED = "domain-restricted"
+NOT_REPRODUCED = "not-reproduced"
+PENDING = "pending"
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING)
+METHODS = ("symbolic", "numeric", "certified")
+
+NUMERIC_DIGITS = 50
+NUMERIC_TOLERANCE = mpmath.mpf(10) ** -40
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One checked statement of the paper (keys as in generated/claims.json)."""
+
+    id: str
+    section: str
+    title: str
+    paper: str
+    derived: str
+    method: str
+    verdict: str
+    evidence: str
+    corrected: str | None = None
+    domain: str | None = None
+    paper_latex: str | None = None
+    derived_latex: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.verdict not in VERDICTS:
+            raise ValueError(f"{self.id}: unknown verdict {self.verdict!r}")
+        if self.method not in METHODS:
+            raise ValueError(f"{self.id}: unknown method {self.method!r}")
+        if self.verdict == ERRATUM and not self.corrected:
+            raise ValueError(f"{self.id}: an erratum needs its corrected form")
+        if self.verdict == DOMAIN_RESTRICTED and not self.domain:
+            raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
+
+    def as_dict(self) -> dict[str, str | None]:
+        return asdict(self)
+
+
+def text(expr: object) -> str:
+    """Plain-text form of a SymPy object, for the record."""
+    if isinstance(expr, str):
+        return expr
+    return sp.sstr(expr, order="lex")
+
+
+def latex(expr: object) -> str | None:
+    return None if isinstance(expr, str) else sp.latex(expr)
+
+
+@dataclass(frozen=True)
+class Check:
+    """Outcome of comparing two expressions: equal or not, and how that was shown."""
+
+    equal: bool
+    method: str
+    evidence: str
+
+
+def _sample(domain: Mapping[sp.Symbol, tuple[object, object]], names: list[sp.Symbol], rng: random.Random):
+    point = {}
+    for s in names:
+        lo, hi = domain.get(s, (sp.Rational(1, 10), sp.Rational(9, 10)))
+        lo, hi = sp.Rational(lo), sp.Rational(hi)
+        point[s] = lo + (hi - lo) * sp.Rational(rng.randint(1, 997), 998)
+    return point
+
+
+def check_equal(
+    paper: sp.Expr | sp.MatrixBase,
+    derived: sp.Expr | sp.MatrixBase,
+    domain: Mapping[sp.Symbol, tuple[object, object]] | None = None,
+    points: int = 6,
+) -> Check:
+    """Is `paper` identically equal to `derived` on `domain`?
+
+    First SymPy's simplify on the difference (an identity proof); when that does not
+    close, evaluation of the difference at `points` rational points of `domain` with
+    50 significant digits (a numeric check, tolerance 1e-40). A nonzero difference at
+    some point is a counterexample and is reported in the evidence.
+    """
+    domain = domain or {}
+    pm, dm = sp.Matrix([paper]) if not isinstance(paper, sp.MatrixBase) else paper, (
+        sp.Matrix([derived]) if not isinstance(derived, sp.MatrixBase) else derived
+    )
+    if pm.shape != dm.shape:
+        return Check(False, "symbolic", f"shapes differ: {pm.shape} vs {dm.shape}")
+    diff = (pm - dm).applyfunc(lambda e: sp.simplify(sp.radsimp(sp.simplify(e))))
+    if all(e == 0 for e in diff):
+        return Check(True, "symbolic", "identity: sympy.simplify(printed - derived) == 0")
+    names = sorted(set().union(*(e.free_symbols for e in diff)), key=lambda s: s.name)
+    rng = random.Random(20040101)
+    worst = mpmath.mpf(0)
+    with mpmath.workdps(NUMERIC_DIGITS):
+        for _ in range(points):
+            pt = _sample(domain, names, rng)
+            for i, e in enumerate(diff):
+                value = sp.N(e.subs(pt), NUMERIC_DIGITS)
+                if value.has(sp.nan, sp.zoo) or not value.is_number:
+                    continue
+                mag = abs(mpmath.mpmathify(sp.N(sp.Abs(value), NUMERIC_DIGITS)))
+                if mag > NUMERIC_TOLERANCE:
+                    where = ", ".join(f"{k}={v}" for k, v in pt.items())
+                    entry = f" (entry {divmod(i, pm.cols)})" if pm.shape != (1, 1) else ""
+                    return Check(
+                        False,
+                        "numeric",
+                        f"counterexample: printed - derived = {mpmath.nstr(mag, 8)}{entry} at {where}",
+                    )
+                worst = max(worst, mag)
+    return Check(
+        True,
+        "numeric",
+        f"simplify did not close the difference; |printed - derived| <= {mpmath.nstr(worst, 3)} "
+        f"at {points} rational points, {NUMERIC_DIGITS} digits",
+    )
+
+
+def compare(
+    id: str,
+    section: str,
+    title: str,
+    paper: sp.Expr | sp.MatrixBase,
+    derived: sp.Expr | sp.MatrixBase,
+    *,
+    derivation: str,
+    domain: Mapping[sp.Symbol, tuple[object, object]] | None = None,
+) -> Claim:
+    """Claim for a printed formula: confirmed when equal to our derivation, else an erratum.
+
+    `derivation` says how `derived` was obtained from eq. (1).
+    """
+    check = check_equal(paper, derived, domain)
+    return Claim(
+        id=id,
+        section=section,
+        title=title,
+        paper=text(paper),
+        derived=text(derived),
+        method=check.method,
+        verdict=CONFIRMED if check.equal else ERRATUM,
+        evidence=f"{derivation}; {check.evidence}",
+        corrected=None if check.equal else text(derived),
+        paper_latex=latex(paper),
+        derived_latex=latex(derived),
+    )
+
+
+def verdict_from(
+    id: str,
+    section: str,
+    title: str,
+    paper: str | sp.Basic,
+    derived: str | sp.Basic,
+    *,
+    holds: bool,
+    method: str,
+    evidence: str,
+    holds_on: str | None = None,
+    corrected: str | None = None,
+) -> Claim:
+    """Claim for a statement checked by a computation done by the caller.
+
+    `holds` is that computation's outcome for the statement as printed. When it does
+    not hold but does on a smaller domain `holds_on`, the verdict is domain-restricted;
+    when it does not hold and `corrected` gives the true statement, an erratum;
+    otherwise not-reproduced.
+    """
+    if holds:
+        verdict = CONFIRMED
+    elif holds_on:
+        verdict = DOMAIN_RESTRICTED
+    elif corrected:
+        verdict = ERRATUM
+    else:
+        verdict = NOT_REPRODUCED
+    return Claim(
+        id=id,
+        section=section,
+        title=title,
+        paper=text(paper),
+        derived=text(derived),
+        method=method,
+        verdict=verdict,
+        evidence=evidence,
+        corrected=None if holds else corrected,
+        domain=None if holds else holds_on,
+        paper_latex=latex(paper),
+        derived_latex=latex(derived),
+    )
+
+
+def ids_unique(claims: Iterable[Claim]) -> list[Claim]:
+    claims = list(claims)
+    seen: set[str] = set()
+    for c in claims:
+        if c.id in seen:
+            raise ValueError(f"duplicate claim id {c.id}")
+        seen.add(c.id)
+    return claims
+

@@ -1,0 +1,124 @@
+"""The `orthoglide` command (also `python -m orthoglide_sym`).
+
+Every failure is one line on stderr and exit status 2; numbers are parsed with float(),
+never evaluated.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, NoReturn, Sequence
+
+import numpy as np
+
+from . import __version__, claims, jacobian, kinematics
+from .errors import OrthoglideError
+from .validate import positive, real
+
+
+class UsageError(Exception):
+    """A malformed command line (reported in one line, exit status 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
+def number(text: str) -> float:
+    """A finite real, for argparse (no eval: float() only)."""
+    try:
+        return real("value", text)
+    except OrthoglideError:
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}") from None
+
+
+def _emit(args: argparse.Namespace, data: dict[str, Any], text: str) -> None:
+    print(json.dumps(data, indent=2) if args.json else text)
+
+
+def _fmt(values: Sequence[float]) -> str:
+    return "(" + ", ".join(f"{v:.10g}" for v in values) + ")"
+
+
+def cmd_verify(args: argparse.Namespace) -> None:
+    entries = claims.claims()
+    if args.json:
+        print(json.dumps(claims.record(), indent=2, ensure_ascii=False))
+    else:
+        print(claims.table(entries))
+
+
+def cmd_ik(args: argparse.Namespace) -> None:
+    L = positive("--L", args.L)
+    p = np.array(args.point)
+    rho = kinematics.inverse_kinematics(p, L, tuple(args.branch))
+    within_limits = bool(np.all((rho > 0) & (rho <= 2 * L)))
+    inside_sphere = bool(np.dot(p, p) < L**2)
+    data = {"p": p.tolist(), "rho": rho.tolist(), "L": L, "branch": list(args.branch), "joint_limits_2": within_limits, "inside_sphere": inside_sphere}
+    text = (
+        f"rho = {_fmt(rho)}  (L = {L:g}, branch s = {tuple(args.branch)})\n"
+        f"joint limits (2) 0 < rho <= 2L: {'met' if within_limits else 'violated'}; "
+        f"|p| < L: {'yes' if inside_sphere else 'no'}"
+    )
+    _emit(args, data, text)
+
+
+def cmd_dk(args: argparse.Namespace) -> None:
+    L = positive("--L", args.L)
+    rho = np.array(args.rho)
+    p = kinematics.direct_kinematics(rho, L, args.mode)
+    det = float(np.linalg.det(jacobian.inverse_jacobian(p, L))) if np.dot(p, p) < L**2 else None
+    data = {"rho": rho.tolist(), "p": p.tolist(), "L": L, "mode": args.mode, "det_inverse_jacobian": det}
+    text = f"p = {_fmt(p)}  (L = {L:g}, assembly mode m = {args.mode:+d})"
+    if det is not None:
+        text += f"\ndet J^-1 = {det:.10g}"
+    _emit(args, data, text)
+
+
+def _sign(text: str) -> int:
+    if text in ("+", "+1", "1"):
+        return 1
+    if text in ("-", "-1"):
+        return -1
+    raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
+
+
+def parser() -> argparse.ArgumentParser:
+    top = _Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
+    top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
+    sub = top.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("verify", help="the claim record: every checked statement of the paper with its verdict")
+    p.add_argument("--json", action="store_true", help="print the record as JSON")
+    p.set_defaults(run=cmd_verify)
+
+    p = sub.add_parser("ik", help="inverse kinematics, eq. (3)")
+    p.add_argument("point", nargs=3, type=number, metavar=("PX", "PY", "PZ"))
+    p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
+    p.add_argument("--branch", nargs=3, type=_sign, default=[1, 1, 1], metavar=("SX", "SY", "SZ"), help="configuration indices, + or - (default + + +)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_ik)
+
+    p = sub.add_parser("dk", help="direct kinematics, eq. (4)")
+    p.add_argument("rho", nargs=3, type=number, metavar=("RX", "RY", "RZ"))
+    p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
+    p.add_argument("--mode", type=_sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_dk)
+    return top
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        args = parser().parse_args(argv)
+        args.run(args)
+    except UsageError as exc:
+        print(f"orthoglide: error: {exc}", file=sys.stderr)
+        return 2
+    except OrthoglideError as exc:
+        print(f"orthoglide: error: {exc}", file=sys.stderr)
+        return 2
+    return 0

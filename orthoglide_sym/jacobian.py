@@ -1,0 +1,42 @@
+"""The Jacobian of eq. (5) at a tool point, and the velocity transmission factors of Section 4.3."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .errors import SingularPoseError
+from .generated import jacobian as _gen
+from .kinematics import SINGULAR_TOLERANCE, Array, inverse_kinematics
+from .validate import positive, vectors
+
+
+def _pose(p: Any, L: float) -> tuple[Array, Array]:
+    p = vectors("p", p)
+    rho = inverse_kinematics(p, L)
+    return p, rho
+
+
+def inverse_jacobian(p: Any, L: float = 1.0) -> Array:
+    """J^-1 (..., 3, 3) at tool points p (..., 3) on the branch s = (+1, +1, +1), eq. (5)."""
+    p, rho = _pose(p, positive("L", L))
+    return _gen.inverse_jacobian(*np.moveaxis(p, -1, 0), *np.moveaxis(rho, -1, 0))
+
+
+def jacobian(p: Any, L: float = 1.0) -> Array:
+    """J (..., 3, 3) at tool points p; SingularPoseError on the parallel singularity det J^-1 = 0."""
+    p, rho = _pose(p, positive("L", L))
+    args = (*np.moveaxis(p, -1, 0), *np.moveaxis(rho, -1, 0))
+    det = _gen.inverse_jacobian_det(*args)
+    if np.any(np.abs(det) <= SINGULAR_TOLERANCE):
+        raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: J does not exist there")
+    return _gen.jacobian(*args)
+
+
+def transmission_factors(p: Any, L: float = 1.0) -> Array:
+    """Velocity transmission factors (..., 3), ascending: the singular values of J (Section 4.3)."""
+    sigma = np.linalg.svd(inverse_jacobian(p, L), compute_uv=False)
+    if np.any(sigma[..., -1] <= SINGULAR_TOLERANCE):
+        raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
+    return 1.0 / sigma

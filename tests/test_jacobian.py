@@ -1,0 +1,68 @@
+"""The inverse Jacobian (5)-(7) against finite differences of the inverse kinematics, and Table 1."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+
+from orthoglide_sym import jacobian, kinematics
+from orthoglide_sym.errors import SingularPoseError
+from orthoglide_sym.generated import jacobian as gj
+
+from .strategies import workspace_points
+
+
+@given(workspace_points(margin=1e-2))
+def test_inverse_jacobian_matches_central_differences_of_ik(sample):
+    """Independent of eq. (5): d rho/d p by central differences of the generated inverse kinematics."""
+    p, rho, L = sample
+    h = 1e-6 * L
+    fd = np.empty((3, 3))
+    for j in range(3):
+        e = np.zeros(3)
+        e[j] = h
+        fd[:, j] = (kinematics.inverse_kinematics(p + e, L) - kinematics.inverse_kinematics(p - e, L)) / (2 * h)
+    np.testing.assert_allclose(jacobian.inverse_jacobian(p, L), fd, rtol=1e-5, atol=1e-5)
+
+
+@given(workspace_points(margin=1e-2))
+def test_jacobian_is_the_inverse_of_the_inverse_jacobian(sample):
+    p, rho, L = sample
+    np.testing.assert_allclose(jacobian.jacobian(p, L) @ jacobian.inverse_jacobian(p, L), np.eye(3), atol=1e-8)
+
+
+@given(workspace_points())
+def test_determinant_formula_matches_numpy(sample):
+    p, rho, L = sample
+    np.testing.assert_allclose(gj.inverse_jacobian_det(*p, *rho), np.linalg.det(gj.inverse_jacobian(*p, *rho)), rtol=1e-9)
+
+
+def test_qaxis_parametrisation_round_trips():
+    chi = np.linspace(-0.49, 0.99, 41)
+    for L in (1.0, 2.5):
+        p = gj.qaxis_p_from_chi(chi, L)
+        rho = gj.qaxis_rho_from_chi(chi, L)
+        np.testing.assert_allclose(gj.qaxis_chi_from_p(p, L), chi, atol=1e-12)
+        np.testing.assert_allclose(gj.qaxis_chi_from_rho(rho, L), chi, atol=1e-9)
+        np.testing.assert_allclose(kinematics.inverse_kinematics(np.stack([p] * 3, -1), L), np.stack([rho] * 3, -1), rtol=1e-12)
+        assert np.all(np.diff(p) < 0) and np.all(np.diff(rho) < 0)  # monotone, Section 3.2
+
+
+def test_chi_from_rho_is_regular_where_the_naive_formula_divides_by_zero():
+    # rho = L/sqrt(2) makes 2 rho^2 - L^2 vanish; chi = 1/4 there
+    np.testing.assert_allclose(gj.qaxis_chi_from_rho(np.sqrt(0.5), 1.0), 0.25, rtol=1e-14)
+
+
+def test_table1_points_from_the_numeric_functions():
+    """Independent of the claim record: P1, O, P2 singular or isotropic as printed; P3 is not singular."""
+    chi = np.array([1.0, 0.0, -0.5, -1.0])
+    p, rho = gj.qaxis_p_from_chi(chi, 1.0), gj.qaxis_rho_from_chi(chi, 1.0)
+    np.testing.assert_allclose(p, [-np.sqrt(1 / 3), 0, np.sqrt(1 / 6), np.sqrt(1 / 3)], atol=1e-15)
+    np.testing.assert_allclose(rho, [0, 1, np.sqrt(1.5), np.sqrt(4 / 3)], atol=1e-15)
+    det = gj.inverse_jacobian_det(p, p, p, rho, rho, rho)
+    np.testing.assert_allclose(det[1:], [1, 0, -4], atol=1e-12)  # P3: det J = -1/4, not infinite
+
+
+def test_jacobian_refuses_the_parallel_singularity():
+    p2 = np.full(3, np.sqrt(1 / 6))
+    with pytest.raises(SingularPoseError, match="parallel singularity"):
+        jacobian.jacobian(p2)

@@ -1,0 +1,107 @@
+"""Inverse and direct kinematics (eqs. 3-4): round trips, branches, errors, 50-digit references."""
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
+from derivations import kinematics as dkin
+from derivations.model import L as L_, px, py, pz, rx, ry, rz
+from orthoglide_sym import kinematics
+from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
+from orthoglide_sym.generated import jacobian as gj
+from orthoglide_sym.generated import kinematics as gk
+
+from .strategies import branch_points, workspace_points
+
+
+@given(workspace_points())
+def test_dk_of_ik_is_identity_in_w0(sample):
+    p, rho, L = sample
+    back = kinematics.direct_kinematics(kinematics.inverse_kinematics(p, L), L)
+    np.testing.assert_allclose(back, p, rtol=0, atol=1e-9 * L)
+
+
+@given(branch_points())
+def test_dk_of_ik_is_identity_on_every_branch(sample):
+    """Every s in {+-1}^3 wherever its joint values are positive (eq. 2; all eight in G_L).
+
+    The assembly index m is read off the sign of px/rx + py/ry + pz/rz - 1 (eq4-index-m)."""
+    p, s, L = sample
+    rho = np.array(gk.inverse_kinematics(*p, L, *s))
+    assume(np.all(rho > 1e-3 * L))
+    side = gj.parallel_singularity_numerator(*p, *rho) / np.prod(rho)
+    assume(abs(side) > 1e-6)
+    back = np.array(gk.direct_kinematics(*rho, L, 1 if side > 0 else -1))
+    np.testing.assert_allclose(back, p, rtol=0, atol=1e-7 * L)
+
+
+@pytest.mark.parametrize("s", [(a, b, c) for a in (1, -1) for b in (1, -1) for c in (1, -1)])
+def test_all_eight_branches_are_feasible_and_invertible_in_g_l(s):
+    """eq3-branch: in G_L (first octant, |p| > L) every branch meets 0 < rho <= 2L and DK recovers p."""
+    p = np.array([0.6, 0.6, 0.6])
+    rho = np.array(gk.inverse_kinematics(*p, 1.0, *s))
+    assert np.all((rho > 0) & (rho <= 2))
+    side = gj.parallel_singularity_numerator(*p, *rho) / np.prod(rho)
+    np.testing.assert_allclose(gk.direct_kinematics(*rho, 1.0, 1 if side > 0 else -1), p, atol=1e-12)
+
+
+@given(st.tuples(*[st.floats(0.3, 1.2)] * 3), st.floats(0.5, 5.0))
+def test_ik_of_dk_is_identity_on_the_isotropic_assembly_mode(unit_rho, L):
+    rho = np.array(unit_rho) * L
+    if gk.direct_kinematics_margin(*rho, L) < 1e-6:
+        return
+    p = kinematics.direct_kinematics(rho, L)
+    np.testing.assert_allclose(kinematics.inverse_kinematics(p, L), rho, rtol=1e-9)
+
+
+def test_isotropic_point_and_its_second_assembly_mode():
+    np.testing.assert_allclose(kinematics.direct_kinematics([1, 1, 1]), [0, 0, 0], atol=1e-15)
+    # the other root of A t^2 + B t + C at rho0: p = (2/3)(1,1,1), which also satisfies eq. (1)
+    other = kinematics.direct_kinematics([1, 1, 1], mode=1)
+    np.testing.assert_allclose(other, [2 / 3] * 3, rtol=1e-14)
+    assert np.allclose(np.sum((other - np.eye(3)) ** 2, axis=1), 1.0)
+
+
+def test_vectorised_over_arrays_of_points():
+    p = np.array([[0.1, 0.2, -0.3], [0.0, 0.0, 0.0], [-0.2, 0.1, 0.05]])
+    rho = kinematics.inverse_kinematics(p, 2.0)
+    assert rho.shape == (3, 3)
+    np.testing.assert_allclose(rho[1], [2, 2, 2])
+    np.testing.assert_allclose(kinematics.direct_kinematics(rho, 2.0), p, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    "call, error, words",
+    [
+        (lambda: kinematics.inverse_kinematics([0.9, 0.9, 0]), OutsideWorkspaceError, "outside the cylinders"),
+        (lambda: kinematics.inverse_kinematics([0, 0.6, 0.8]), SingularPoseError, "serial singularity"),
+        (lambda: kinematics.inverse_kinematics([np.nan, 0, 0]), InputError, "p must be finite"),
+        (lambda: kinematics.inverse_kinematics([0, 0, 0], L=-1), InputError, "L must be positive"),
+        (lambda: kinematics.inverse_kinematics([0, 0], L=1), InputError, "shape"),
+        (lambda: kinematics.direct_kinematics([2, 2, 2]), OutsideWorkspaceError, "outside the region R_L"),
+        (lambda: kinematics.direct_kinematics([np.sqrt(1.5)] * 3), SingularPoseError, "parallel singularity"),
+        (lambda: kinematics.direct_kinematics([0, 1, 1]), InputError, "rho must be positive"),
+        (lambda: kinematics.direct_kinematics([1, 1, 1], mode=0), InputError, "mode"),
+    ],
+)
+def test_bad_input_gets_a_named_error(call, error, words):
+    with pytest.raises(error, match=words):
+        call()
+
+
+@pytest.mark.parametrize("point", [(0.1, -0.2, 0.3), (-0.5, 0.1, 0.2), (0.0, 0.3, -0.6)])
+def test_generated_kinematics_match_50_digit_references(point):
+    """mpmath lambdify of the derived expressions (50 digits) against the generated numpy code."""
+    L = 1.3
+    ik = sp.lambdify((px, py, pz, L_), list(dkin.inverse_kinematics().subs(dict.fromkeys(dkin.S, 1))), modules="mpmath")
+    dk = sp.lambdify((rx, ry, rz, L_), list(dkin.direct_kinematics().subs(dkin.m, -1)), modules="mpmath")
+    with mpmath.workdps(50):
+        rho_ref = ik(*map(mpmath.mpf, point), mpmath.mpf(L))
+        p_ref = dk(*rho_ref, mpmath.mpf(L))
+        assert max(abs(a - mpmath.mpf(b)) for a, b in zip(p_ref, point)) < mpmath.mpf(10) ** -45
+    rho = gk.inverse_kinematics(*point, L, 1, 1, 1)
+    np.testing.assert_allclose(rho, [float(v) for v in rho_ref], rtol=1e-14)
+    np.testing.assert_allclose(gk.direct_kinematics(*rho, L, -1), point, atol=1e-14)
