@@ -86,11 +86,8 @@ def _sign(text: str) -> int:
     raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
 
 
-def parser() -> argparse.ArgumentParser:
-    top = _Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
-    top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
-    sub = top.add_subparsers(dest="command", required=True, parser_class=_Parser)
-
+def register_backbone(sub: Any) -> None:
+    """verify, ik, dk."""
     p = sub.add_parser("verify", help="the claim record: every checked statement of the paper with its verdict")
     p.add_argument("--json", action="store_true", help="print the record as JSON")
     p.set_defaults(run=cmd_verify)
@@ -108,6 +105,18 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", type=_sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=cmd_dk)
+
+
+# Each area of the command registers its subcommands here, in the order of the paper.
+REGISTRARS = [register_backbone]
+
+
+def parser() -> argparse.ArgumentParser:
+    top = _Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
+    top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
+    sub = top.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for register in REGISTRARS:
+        register(sub)
     return top
 
 
