@@ -9,38 +9,14 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from typing import Any, NoReturn, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
 from . import __version__, claims, jacobian, kinematics
+from .cli_support import Parser, UsageError, emit, fmt, number, sign
 from .errors import OrthoglideError
-from .validate import positive, real
-
-
-class UsageError(Exception):
-    """A malformed command line (reported in one line, exit status 2)."""
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:
-        raise UsageError(message)
-
-
-def number(text: str) -> float:
-    """A finite real, for argparse (no eval: float() only)."""
-    try:
-        return real("value", text)
-    except OrthoglideError:
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}") from None
-
-
-def _emit(args: argparse.Namespace, data: dict[str, Any], text: str) -> None:
-    print(json.dumps(data, indent=2) if args.json else text)
-
-
-def _fmt(values: Sequence[float]) -> str:
-    return "(" + ", ".join(f"{v:.10g}" for v in values) + ")"
+from .validate import positive
 
 
 def cmd_verify(args: argparse.Namespace) -> None:
@@ -59,11 +35,11 @@ def cmd_ik(args: argparse.Namespace) -> None:
     inside_sphere = bool(np.dot(p, p) < L**2)
     data = {"p": p.tolist(), "rho": rho.tolist(), "L": L, "branch": list(args.branch), "joint_limits_2": within_limits, "inside_sphere": inside_sphere}
     text = (
-        f"rho = {_fmt(rho)}  (L = {L:g}, branch s = {tuple(args.branch)})\n"
+        f"rho = {fmt(rho)}  (L = {L:g}, branch s = {tuple(args.branch)})\n"
         f"joint limits (2) 0 < rho <= 2L: {'met' if within_limits else 'violated'}; "
         f"|p| < L: {'yes' if inside_sphere else 'no'}"
     )
-    _emit(args, data, text)
+    emit(args, data, text)
 
 
 def cmd_dk(args: argparse.Namespace) -> None:
@@ -72,18 +48,10 @@ def cmd_dk(args: argparse.Namespace) -> None:
     p = kinematics.direct_kinematics(rho, L, args.mode)
     det = float(np.linalg.det(jacobian.inverse_jacobian(p, L))) if np.dot(p, p) < L**2 else None
     data = {"rho": rho.tolist(), "p": p.tolist(), "L": L, "mode": args.mode, "det_inverse_jacobian": det}
-    text = f"p = {_fmt(p)}  (L = {L:g}, assembly mode m = {args.mode:+d})"
+    text = f"p = {fmt(p)}  (L = {L:g}, assembly mode m = {args.mode:+d})"
     if det is not None:
         text += f"\ndet J^-1 = {det:.10g}"
-    _emit(args, data, text)
-
-
-def _sign(text: str) -> int:
-    if text in ("+", "+1", "1"):
-        return 1
-    if text in ("-", "-1"):
-        return -1
-    raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
+    emit(args, data, text)
 
 
 def register_backbone(sub: Any) -> None:
@@ -95,14 +63,14 @@ def register_backbone(sub: Any) -> None:
     p = sub.add_parser("ik", help="inverse kinematics, eq. (3)")
     p.add_argument("point", nargs=3, type=number, metavar=("PX", "PY", "PZ"))
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
-    p.add_argument("--branch", nargs=3, type=_sign, default=[1, 1, 1], metavar=("SX", "SY", "SZ"), help="configuration indices, + or - (default + + +)")
+    p.add_argument("--branch", nargs=3, type=sign, default=[1, 1, 1], metavar=("SX", "SY", "SZ"), help="configuration indices, + or - (default + + +)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=cmd_ik)
 
     p = sub.add_parser("dk", help="direct kinematics, eq. (4)")
     p.add_argument("rho", nargs=3, type=number, metavar=("RX", "RY", "RZ"))
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
-    p.add_argument("--mode", type=_sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
+    p.add_argument("--mode", type=sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=cmd_dk)
 
@@ -112,9 +80,9 @@ REGISTRARS = [register_backbone]
 
 
 def parser() -> argparse.ArgumentParser:
-    top = _Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
+    top = Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
     top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
-    sub = top.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = top.add_subparsers(dest="command", required=True, parser_class=Parser)
     for register in REGISTRARS:
         register(sub)
     return top
