@@ -57,16 +57,26 @@ def qaxis_parametrisation() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     return chi_of_p, sp.simplify(p_of_chi), sp.simplify(sp.radsimp(rho_of_chi))
 
 
+def chi_through_isotropic_point(rho_of_chi: sp.Expr, rho: sp.Symbol, radical: sp.Expr) -> sp.Expr:
+    """chi(rho): the root of rho(chi)^2 = rho^2 through the isotropic point (chi = 0 at rho = L).
+
+    Multiplied through by the conjugate of the radical `radical`, so that the result stays
+    regular where the plain quadratic formula divides by zero.
+    """
+    def regular(root: sp.Expr) -> sp.Expr:
+        numerator, denominator = sp.fraction(sp.together(root))
+        conjugate = numerator.subs(radical, -radical)
+        return sp.factor(sp.expand(numerator * conjugate)) / sp.factor(sp.expand(denominator * conjugate))
+
+    roots = [regular(e) for e in sp.solve(sp.Eq(rho_of_chi**2, rho**2), chi)]
+    return next(e for e in roots if sp.simplify(e.subs(rho, L).subs(L, 1)) == 0)
+
+
 @cache
 def qaxis_chi_of_rho() -> sp.Expr:
-    """chi(rho): the root of rho(chi) = rho through chi(L) = 0, times conjugate/conjugate so it is regular at rho = L/sqrt(2)."""
+    """chi(rho) along the Q-axis, regular at rho = L/sqrt(2)."""
     _, _, rho_of_chi = qaxis_parametrisation()
-    roots = sp.solve(sp.Eq(rho_of_chi**2, r**2), chi)
-    root = next(e for e in roots if sp.simplify(e.subs(r, L)) == 0)
-    numerator, denominator = sp.fraction(sp.together(root))
-    radical = sp.sqrt(3 * L**2 - 2 * r**2)
-    conjugate = numerator.subs(radical, -radical)
-    return sp.factor(sp.expand(numerator * conjugate)) / sp.factor(sp.expand(denominator * conjugate))
+    return chi_through_isotropic_point(rho_of_chi, r, sp.sqrt(3 * L**2 - 2 * r**2))
 
 
 @cache

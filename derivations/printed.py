@@ -64,3 +64,54 @@ TABLE1 = {
     "P3": (sp.sqrt(sp.Rational(1, 3)), sp.sqrt(sp.Rational(4, 3)), sp.Integer(-1), sp.oo),
     "P4": (sp.sqrt(sp.Rational(1, 2)), sp.sqrt(sp.Rational(1, 2)), -sp.oo, sp.Integer(0)),
 }
+
+# ---- Section 5.1: critical points Q, R, S (eqs. 17-26); r is the joint limit rho_max or rho_min, L = 1
+r = sp.symbols("r", positive=True)
+sigma = sp.symbols("sigma")
+EQ17 = (r - sp.sqrt(3 - 2 * r**2)) / 3  # p of Q+/Q- (p1 with r = rho_max, p2 with r = rho_min)
+EQ18 = sp.Matrix([[1, chi, 0], [chi, 1, 0], [chi / sp.sqrt(1 - chi**2), chi / sp.sqrt(1 - chi**2), 1]])
+EQ18_CHI = "-p/sqrt(1 - p^2)"  # chi of R and S points, in their Cartesian coordinate p
+EQ19 = (r - sp.sqrt(2 - r**2)) / 2  # p of R+/R-
+EQ20 = (r**2 * (2 - r**2)) ** sp.Rational(1, 4)  # rho_1 (R+) / rho_2 (R-)
+EQ20_RANGES = {"R+": "(1, rho_max)", "R-": "(rho_min, 1)"}
+_k = (chi + chi**2) / sp.sqrt(1 - chi**2)
+EQ21 = sp.Matrix([[1 + chi**2, 2 * chi, _k], [2 * chi, 1 + chi**2, _k], [_k, _k, (1 + chi**2) / (1 - chi**2)]])
+EQ21_LABEL = "(J J^T)^-1"
+EQ22_A = (1 + chi) ** 2 + (1 + chi**2) / (1 - chi**2)
+EQ22_B = (1 + chi) ** 2
+EQ22_CHARPOLY = (sigma - (1 - chi) ** 2) * (sigma**2 - EQ22_A * sigma + EQ22_B)
+EQ22 = (1 - chi, sp.sqrt((EQ22_A + sp.sqrt(EQ22_A**2 - 4 * EQ22_B)) / 2), sp.sqrt((EQ22_A - sp.sqrt(EQ22_A**2 - 4 * EQ22_B)) / 2))
+EQ23 = sp.Matrix([[1, 0, 0], [chi, 1, 0], [chi, 0, 1]])
+EQ23_P = r - 1  # p of S+/S-
+EQ24 = sp.sqrt(r * (2 - r))  # rho_1 (S+) / rho_2 (S-)
+EQ24_RANGES = {"S+": "[1, rho_max]", "S-": "[rho_min, 1]"}
+EQ25 = sp.Matrix([[2 + chi**2, chi, chi], [chi, 1, 0], [chi, 0, 1]])
+EQ25_LABEL = "(J J^T)^-1"
+EQ26_CHARPOLY = (sigma - 1) * (sigma**2 - 2 * (1 + chi**2) * sigma + 1)
+EQ26 = (sp.Integer(1), sp.sqrt((1 + chi**2) + chi * sp.sqrt(2 + chi**2)), sp.sqrt((1 + chi**2) - chi * sp.sqrt(2 + chi**2)))
+
+# ---- Section 5.2: global performance indices (eqs. 27-36), unit manipulator; mu is the symmetric bound
+mu = sp.symbols("mu", positive=True)
+rho_min, rho_max = sp.symbols("rho_min rho_max", positive=True)
+EQ27_REGIONS = {"S-": "]0, rho_SR]", "R-": "]rho_SR, rho_RQ]", "Q-": "]rho_RQ, phi_QQ(rho_max)]", "Q+": "]phi_QQ(rho_max), 1["}
+EQ27_SUBSCRIPTS = {"S-": 2, "R-": 2, "Q-": 2, "Q+": 1}  # lambda_k of (27): mu_min = 1/lambda_k at that point
+EQ27_CONSTANTS = {"rho_SR": "0.1093", "rho_RQ": "0.2240", "mu_min_at_rho_SR": "0.3232", "mu_min_at_rho_RQ": "0.4210"}
+EQ28A = ((1 - chi) / sp.sqrt(1 + 2 * chi**2), (1 + 2 * chi) / sp.sqrt(1 + 8 * chi**2), (0, sp.Rational(1, 4)))  # (rho_min, rho_max, chi range)
+EQ28B = 3 * (3 - 2 * rho_min**2) / ((9 - 2 * rho_min**2) - 4 * rho_min * sp.sqrt(3 - 2 * rho_min**2))  # rho_max^2
+EQ28_ENDS = ((1, 1), (sp.sqrt(sp.Rational(1, 2)), sp.sqrt(sp.Rational(3, 2))))
+EQ28_MU = (1 / (1 + 2 * chi), (1, sp.Rational(2, 3)))  # mu_min along the curve and its range
+EQ29_POINTS = {"R-": 1, "Q+": 1}  # mu_max = 1/lambda_1 at R- (rho_max <= phi_RQ) and at Q+
+EQ30A = ((1 + 2 * chi) / sp.sqrt(1 + 4 * chi**2), (1 - chi) / sp.sqrt(1 + 2 * chi**2), (-sp.Rational(1, 2), 0))  # (rho_min, rho_max, chi range)
+EQ30B = 9 * (3 - 2 * rho_max**2) / ((15 - 2 * rho_max**2) - 4 * rho_max * sp.sqrt(3 - 2 * rho_max**2))  # rho_min^2
+EQ30_ENDS = ((1, 1), (0, sp.sqrt(sp.Rational(3, 2))))
+EQ30_MU = (1 / (1 + 2 * chi), (1, sp.oo))
+CHI_Q = (1 - r * sp.sqrt(3 - 2 * r**2)) / (2 * r**2 - 1)  # text before (31), r = rho
+CHI_R = (1 - r * sp.sqrt(2 - r**2)) / (r**2 - 1)  # text before (33)
+RHO_R_OF_CHI = (1 - chi) / sp.sqrt(1 + chi**2)  # text before (30a)
+EQ31 = {"Q-": sp.Rational(1, 3) + 2 * rho_min / (3 * sp.sqrt(3 - 2 * rho_min**2)), "Q+": sp.Rational(2, 3) + sp.sqrt(3 - 2 * rho_max**2) / (3 * rho_max)}
+EQ32 = {"Q-": (3 * mu - 1) / sp.sqrt(6 * mu**2 - 4 * mu + 2), "Q+": 1 / sp.sqrt(3 * mu**2 - 4 * mu + 2)}  # mu = mu_min
+EQ33 = {"Q+": sp.Rational(1, 3) + 2 * rho_max / (3 * sp.sqrt(3 - 2 * rho_max**2)), "R-": sp.Rational(1, 2) + sp.sqrt(2 - rho_min**2) / (2 * rho_min)}
+EQ34 = {"R-": 1 / sp.sqrt(2 * mu**2 - 2 * mu + 1), "Q+": (3 * mu - 1) / sp.sqrt(6 * mu**2 - 4 * mu + 2)}  # mu = mu_max
+EQ36A = (3 - mu) / sp.sqrt(2 * mu**2 - 4 * mu + 6)
+EQ36B = {"Q-": (3 * mu - 1) / sp.sqrt(6 * mu**2 - 4 * mu + 2), "R-": mu / sp.sqrt(mu**2 - 2 * mu + 2)}
+MU_STAR = {"mu_star": "0.5387", "rho_min_at_mu_star": "0.4892", "rho_max_at_mu_star": "1.1700"}

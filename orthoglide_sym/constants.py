@@ -1,0 +1,26 @@
+"""The paper's named constants (Sections 5.2-5.3), computed by the derivations at 60 digits."""
+
+from __future__ import annotations
+
+import mpmath
+
+from .errors import InputError
+from .generated import global_indices as _gen
+
+STORED_DIGITS = len(_gen.mu_star) - 2  # '0.' + digits
+
+
+def value(name: str) -> mpmath.mpf:
+    """The constant `name` as an mpmath number at the stored precision."""
+    if name not in _gen.CONSTANTS:
+        raise InputError(f"unknown constant {name!r}; known: {', '.join(_gen.CONSTANTS)}")
+    with mpmath.workdps(STORED_DIGITS + 5):
+        return mpmath.mpf(getattr(_gen, name))
+
+
+def constants(digits: int = 30) -> dict[str, str]:
+    """Every named constant as a decimal string of `digits` significant digits (1 to 60)."""
+    if isinstance(digits, bool) or not isinstance(digits, int) or not 1 <= digits <= STORED_DIGITS:
+        raise InputError(f"digits must be an integer from 1 to {STORED_DIGITS}, got {digits!r}")
+    with mpmath.workdps(STORED_DIGITS + 5):
+        return {name: mpmath.nstr(value(name), digits, min_fixed=-mpmath.inf, max_fixed=mpmath.inf) for name in _gen.CONSTANTS}
