@@ -210,6 +210,15 @@ def verdict_from(
     )
 
 
+def rounds_to(value: object, printed: str) -> bool:
+    """Is `printed` (a decimal string) the rounding of `value` to its number of decimals? 'inf' matches infinity."""
+    if printed == "inf":
+        return value == mpmath.inf or value == float("inf")
+    decimals = len(printed.split(".")[1]) if "." in printed else 0
+    with mpmath.workdps(40):
+        return bool(abs(mpmath.mpf(str(value)) - mpmath.mpf(printed)) <= mpmath.mpf(10) ** -decimals / 2 * (1 + mpmath.mpf(10) ** -20))
+
+
 def ids_unique(claims: Iterable[Claim]) -> list[Claim]:
     claims = list(claims)
     seen: set[str] = set()

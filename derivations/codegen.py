@@ -46,6 +46,16 @@ class _NumPy(NumPyPrinter):
     def _print_NegativeInfinity(self, expr: sp.Expr) -> str:
         return "-numpy.inf"
 
+    def _nested(self, function: str, args: tuple[sp.Expr, ...]) -> str:
+        first, *rest = args
+        return self._print(first) if not rest else f"{function}({self._print(first)}, {self._nested(function, tuple(rest))})"
+
+    def _print_Max(self, expr: sp.Expr) -> str:  # the default needs functools; generated code imports numpy only
+        return self._nested("numpy.maximum", expr.args)
+
+    def _print_Min(self, expr: sp.Expr) -> str:
+        return self._nested("numpy.minimum", expr.args)
+
 
 def _printer(backend: str):
     if backend == "mpmath":

@@ -16,11 +16,11 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import critical_points, global_indices, jacobian, kinematics
+from . import critical_points, global_indices, jacobian, kinematics, strategies
 from .claims import ids_unique
 from .codegen import header, render_module
 
-SECTIONS = (kinematics, jacobian, critical_points, global_indices)  # in paper order; each has claims() and module()
+SECTIONS = (kinematics, jacobian, critical_points, global_indices, strategies)  # paper order: claims(), and module() if it generates code
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = ROOT / "generated"
 
@@ -28,7 +28,7 @@ TARGET = ROOT / "generated"
 def render() -> dict[str, str]:
     """File name -> contents of every file in generated/."""
     files = {}
-    modules = [section.module() for section in SECTIONS]
+    modules = [section.module() for section in SECTIONS if hasattr(section, "module")]
     names = ", ".join(m.name for m in modules)
     files["__init__.py"] = (
         header("generate", sp.__version__)

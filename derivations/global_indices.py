@@ -17,7 +17,7 @@ import sympy as sp
 
 from . import critical_points as cp
 from . import jacobian, kinematics, printed
-from .claims import Claim, check_equal, compare, text, verdict_from
+from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, chi
 
@@ -220,11 +220,6 @@ def digits(value: mpmath.mpf, n: int) -> str:
         return mpmath.nstr(value, n, min_fixed=-mpmath.inf, max_fixed=mpmath.inf)
 
 
-def _agrees(value: mpmath.mpf, printed_digits: str) -> bool:
-    decimals = len(printed_digits.split(".")[1])
-    return abs(value - mpmath.mpf(printed_digits)) <= mpmath.mpf(10) ** -decimals / 2
-
-
 # --------------------------------------------------------------------------- claims
 
 
@@ -286,7 +281,7 @@ def _claims_27() -> Iterator[Claim]:
     rows, ok = [], True
     for key, printed_value in printed.EQ27_CONSTANTS.items():
         value, meaning = values[key]
-        agree = _agrees(value, printed_value)
+        agree = rounds_to(digits(value, 30), printed_value)
         ok &= agree
         rows.append(f"{key} = {digits(value, 25)} (printed {printed_value}; {meaning})")
     yield verdict_from(
@@ -539,7 +534,7 @@ def _symmetric_claims() -> Iterator[Claim]:
     rows, ok = [], True
     for key, printed_value in printed.MU_STAR.items():
         value, meaning = values[key]
-        agree = _agrees(value, printed_value)
+        agree = rounds_to(digits(value, 30), printed_value)
         ok &= agree
         rows.append(f"{key} = {digits(value, 25)} (printed {printed_value}; {meaning})")
     poly = mu_star_polynomial().as_expr()

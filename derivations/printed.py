@@ -115,3 +115,29 @@ EQ34 = {"R-": 1 / sp.sqrt(2 * mu**2 - 2 * mu + 1), "Q+": (3 * mu - 1) / sp.sqrt(
 EQ36A = (3 - mu) / sp.sqrt(2 * mu**2 - 4 * mu + 6)
 EQ36B = {"Q-": (3 * mu - 1) / sp.sqrt(6 * mu**2 - 4 * mu + 2), "R-": mu / sp.sqrt(mu**2 - 2 * mu + 2)}
 MU_STAR = {"mu_star": "0.5387", "rho_min_at_mu_star": "0.4892", "rho_max_at_mu_star": "1.1700"}
+
+# ---- Section 5.3 and 6: the cube, the three strategies, the numeric example, Table 4, the prototype
+EQ38 = {"Q+": (3 - mu) / sp.sqrt(2 * mu**2 - 4 * mu + 6), "Q-": (
+    (3 * mu - 1) / sp.sqrt(6 * mu**2 - 4 * mu + 2), mu / sp.sqrt(2 * mu**2 - 4 * mu + 3))}  # rho(Q-) = max of the pair
+EQ39 = "rho in [rho(Q-), p(Q+) + 1] with rho(Q-) = p_min + sqrt(1 - 2 p_min^2)"
+STRATEGY1_THRESHOLD = 1 - sp.sqrt(sp.sqrt(sp.Rational(3, 2)) - 1)  # singularities in W_rho for mu <= this (~0.53)
+STRATEGY2_THRESHOLD = "0.54"  # strategy 2: W_rho out of specification for mu < 0.54
+SEC6_MU = sp.Rational(1, 2)  # the numeric example: c = 1, 0.5 <= mu <= 2.0
+SEC6 = {  # name: (interval, width, mu range) as printed; None where not printed
+    "J-Space0": (("0.4082", "1.1785"), "0.7703", ("0.50", "2.16")),
+    "C-Space0": (("-0.4082", "0.2357"), "0.6440", ("0.50", "2.00")),
+    "J-Space1": (("0.4082", "1.2357"), "0.8275", ("0.50", "inf")),
+    "C-Space2": (("-0.4082", "0.1785"), "0.5868", ("0.50", "2.00")),
+    "J-Space3": (("0.4472", "1.1785"), "0.7313", ("0.52", "2.00")),
+    "C-Space3": (("-0.3884", "0.1785"), "0.5669", ("0.52", "1.87")),
+}
+SEC6_SOFTWARE_LIMIT = ("3 rho(Q+)", ("0.50", "2.16"))  # strategy 1: rho_x + rho_y + rho_z <= 3 rho(Q+) restores [0.50, 2.16]
+SEC6_ETA = ("c/delta_rho", ("1.553", "1.704", "1.764"))  # the stated scaling rule and its printed values
+TABLE4 = {  # strategy: L, rho_min, rho_max, delta_rho, c/delta_rho, mu(W_p), mu(W_rho) (None: "singularity")
+    1: ("1.553", "0.634", "1.919", "1.285", "0.7782", ("0.500", "2.000"), None),
+    2: ("1.704", "0.696", "2.009", "1.313", "0.7618", ("0.500", "2.000"), ("0.500", "2.158")),
+    3: ("1.764", "0.789", "2.079", "1.290", "0.7752", ("0.518", "1.869"), ("0.518", "2.000")),
+}
+PROTOTYPE = {"cube": 200, "L": ("310.6", "340.9", "352.8"), "rho_min": "126.8", "rho_max": "383.8", "3rho_Q": "1098.1",
+             "mu_cube": ("0.50", "2.00"), "mu_outside": ("0.50", "2.16")}
+SEC6_SHORTER = "0.12"  # strategy 1 links about 12% shorter than strategy 3

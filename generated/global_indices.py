@@ -51,7 +51,7 @@ def symmetric_rho_min(mu):
     _x0 = (mu - 1)**2
 
     # Output terms
-    return functools.reduce(numpy.maximum, [mu/numpy.sqrt(_x0 + 1), (1/2)*numpy.sqrt(2)*(3*mu - 1)/numpy.sqrt(_x0 + 2*mu**2)])
+    return numpy.maximum(mu/numpy.sqrt(_x0 + 1), (1/2)*numpy.sqrt(2)*(3*mu - 1)/numpy.sqrt(_x0 + 2*mu**2))
 
 
 def qq_curve(chi):
