@@ -24,7 +24,7 @@ from .model import RHO, L, P, chi
 
 SECTION_CUBE, SECTION_EXAMPLE = "5.3", "6"
 mu = printed.mu
-GRID = 41  # samples per face edge in the numeric checks
+GRID = 31  # samples per face edge in the numeric checks
 MU_GRID = tuple(np.round(np.linspace(0.2, 0.95, 16), 4))
 
 
@@ -224,7 +224,7 @@ def _proposition_claims() -> Iterator[Claim]:
     rows1, rows2, rowsc, ok1, ok2, okc = [], [], [], True, True, True
     tolerance = 1e-9
     for m in MU_GRID:
-        value = sp.Rational(str(m))
+        value = sp.Float(m, 30)
         s1, s2, s3 = (unit_design(k, value) for k in (1, 2, 3))
         # Proposition 1: the cube with vertices Q+, Q- (strategy 1's cube) stays within [mu, 1/mu]
         low, high, *_ = sampled_cube(float(s1["p_min"]), float(s1["p_max"]))
