@@ -150,12 +150,13 @@ def _pose_from_point(p, L):
     return p, rho, parallel, _min3(radicands) / L**2
 
 
-def inverse_jacobian_singular_values(p, rho):
-    """Singular values s1 >= s2 >= s3 of J^-1(p, rho) (eq. 5), by numpy.linalg.svd; nan where undefined."""
+def inverse_jacobian_singular_values(p, rho, rows=None):
+    """Singular values s1 >= s2 >= s3 of J^-1(p, rho) (eq. 5), by numpy.linalg.svd; nan where undefined
+    (and outside the boolean mask `rows`, if given)."""
     with np.errstate(invalid="ignore", divide="ignore"):
         m = gj.inverse_jacobian(*p.T, *rho.T)
     s = np.full(m.shape[:-1], np.nan)
-    ok = np.all(np.isfinite(m), axis=(-2, -1))
+    ok = np.all(np.isfinite(m), axis=(-2, -1)) if rows is None else rows & np.all(np.isfinite(m), axis=(-2, -1))
     s[ok] = np.linalg.svd(m[ok], compute_uv=False)
     return s
 
@@ -174,11 +175,13 @@ def index_bounds(s, index):
     raise ValueError(f"index must be one of {INDICES}, got {index!r}")
 
 
-def _scores(pose, index):
-    """Minimisation scores (N, 4): parallel margin, serial margin, low index, minus high index."""
+def _scores(pose, index, rows=None):
+    """Minimisation scores (N, 4): parallel margin, serial margin, low index, minus high index (the
+    last two only on the boolean mask `rows`, if given: the margins need no SVD)."""
     p, rho, parallel, serial = pose
-    low, high = index_bounds(inverse_jacobian_singular_values(p, rho), index)
     regular = (parallel > 0) & (serial > 0)  # the index is read on the regular side of both singularities only
+    wanted = regular if rows is None else regular & rows
+    low, high = index_bounds(inverse_jacobian_singular_values(p, rho, wanted), index)
     scores = np.stack([parallel, serial, np.where(regular, low, np.nan), np.where(regular, -high, np.nan)], axis=1)
     return np.where(np.isnan(scores), np.inf, scores)
 
@@ -270,7 +273,8 @@ def _local_minima(f, d):
 
 
 def _search(evaluate, lo, hi, sum_max, resolution, tol):
-    """Minimise each column of evaluate(q) (N, K) over the set, family by family.
+    """Minimise each column of evaluate(q, objectives) (N, K) over the set, family by family; the
+    objectives (N,) array (None: all) says which column of each row is needed.
 
     Returns best[k][d] = (score, q, sampled): the refined minimum of objective k over the strata of
     dimension d (their closures), where it is, and the best raw grid sample of that family."""
@@ -281,7 +285,7 @@ def _search(evaluate, lo, hi, sum_max, resolution, tol):
     idx = np.concatenate([np.repeat(fam[d], len(grids[d])) for d in range(4)])
     u = np.concatenate([np.tile(grids[d], (len(fam[d]), 1)) for d in range(4)])
     q, valid = _points(strata, idx, u, sum_max, tol)
-    f = np.where(valid[:, None], evaluate(q), np.inf)
+    f = np.where(valid[:, None], evaluate(q, None), np.inf)
     n_obj = f.shape[1]
 
     # discrete local minima of each stratum's grid, the best few per stratum and objective
@@ -339,7 +343,7 @@ def _compass(evaluate, strata, sum_max, tol, idx, u, obj, val, dim, step):
         t_obj = np.concatenate([np.repeat(obj[c], m) for c, m in groups])
         t_u = np.concatenate(trials)
         q, valid = _points(strata, t_idx, t_u, sum_max, tol)
-        t_val = np.where(valid, evaluate(q)[np.arange(len(q)), t_obj], np.inf)
+        t_val = np.where(valid, evaluate(q, t_obj)[np.arange(len(q)), t_obj], np.inf)
         start = 0
         for (c, m), t in zip(groups, trials):
             v = t_val[start:start + len(c) * m].reshape(len(c), m)
@@ -373,7 +377,8 @@ def _extremes(pose_of, lo, hi, sum_max, index, L, resolution):
     if index not in INDICES:
         raise ValueError(f"index must be one of {INDICES}, got {index!r}")
     tol = 1e-12 * L
-    best = _search(lambda q: _scores(pose_of(q, L), index), lo, hi, sum_max, resolution, tol)
+    best = _search(lambda q, k: _scores(pose_of(q, L), index, None if k is None else k >= 2),
+                   lo, hi, sum_max, resolution, tol)
 
     def located(value, q, sampled):
         p, rho, _, _ = pose_of(q[None], L)
@@ -439,7 +444,7 @@ def cube_inside_joint_box(p_min, p_max, rho_min, rho_max, L=1.0, *, tolerance=1e
     in the joint box, on the assembly mode m = -1. Worst violation by sampling plus refinement."""
     lo, hi = _bounds(p_min, p_max, "p")
     rlo, rhi = _bounds(rho_min, rho_max, "rho")
-    best = _search(lambda p: -joint_box_violation(p, rlo, rhi, L)[:, None], lo, hi, None, resolution, 1e-12 * L)
+    best = _search(lambda p, _: -joint_box_violation(p, rlo, rhi, L)[:, None], lo, hi, None, resolution, 1e-12 * L)
     d = int(np.argmin([best[0][d][0] for d in range(4)]))
     violation = -best[0][d][0]
     return Containment(bool(violation <= tolerance * L), float(violation), best[0][d][1])
