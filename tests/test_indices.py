@@ -1,0 +1,127 @@
+"""Global indices over W_rho (eqs. 27-36) against the brute-force oracle over the whole of W_rho.
+
+The paper claims only the critical points Q, R, S compete. The comparison runs over the whole
+rectangle (rho_min, rho_max) in (0, 1) x (1, sqrt(1.5)): the runtime's search (`indices`) must
+agree with the oracle, and the paper's point formulas must agree wherever they are exact (mu_max
+everywhere, mu_min above rho_RQ), while below rho_RQ the oracle exhibits the shortfall of claim eq27.
+"""
+
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_sym import indices
+from orthoglide_sym.cli import main
+from orthoglide_sym.constants import value
+from orthoglide_sym.errors import InputError
+
+from . import bruteforce as bf
+
+RHO_RQ = float(value("rho_RQ"))
+SQRT_3_2 = np.sqrt(1.5)
+RECTANGLE = [(lo, hi) for lo in (0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.75, 0.9, 0.98) for hi in (1.02, 1.08, 1.15, 1.2, 1.22)]
+
+
+@pytest.fixture(scope="module")
+def comparison():
+    """(lo, hi, oracle, runtime, point formula) over a grid of the rectangle."""
+    rows = []
+    for lo, hi in RECTANGLE:
+        oracle = bf.joint_box_extremes(lo, hi)
+        runtime = indices.global_indices(lo, hi)
+        point_low, point_high = indices.point_formula_indices(lo, hi)
+        rows.append((lo, hi, oracle, runtime, float(point_low), float(point_high)))
+    return rows
+
+
+def test_runtime_indices_equal_the_brute_force_extremes_over_the_rectangle(comparison):
+    worst = max(
+        (max(abs(r.mu_min - o.low.value), abs(r.mu_max - o.high.value) / o.high.value), lo, hi) for lo, hi, o, r, *_ in comparison
+    )
+    assert worst[0] < 1e-8, f"largest discrepancy {worst[0]:.3g} at (rho_min, rho_max) = {worst[1:]}"
+
+
+def test_point_formula_for_mu_max_is_exact_everywhere(comparison):
+    for lo, hi, oracle, _, _, point_high in comparison:
+        assert point_high == pytest.approx(oracle.high.value, rel=1e-9), (lo, hi)
+
+
+def test_point_formula_for_mu_min_is_exact_above_rho_rq_and_too_high_below(comparison):
+    """Claim eq27: above rho_RQ only Q-, Q+ compete; below it R-, S- over-estimate mu_min."""
+    for lo, hi, oracle, _, point_low, _ in comparison:
+        if lo > RHO_RQ + 0.01:
+            assert point_low == pytest.approx(oracle.low.value, rel=1e-9), (lo, hi)
+        elif lo < RHO_RQ - 0.01:
+            assert point_low > oracle.low.value + 1e-4, (lo, hi)
+            assert oracle.low.stratum in ("edge", "face"), (lo, hi)
+
+
+def test_extremes_lie_on_the_boundary_of_w_rho(comparison):
+    """The interior of W_rho never beats its boundary (Section 5.1)."""
+    for lo, hi, oracle, *_ in comparison:
+        inner_low, inner_high = oracle.by_stratum["interior"]
+        assert inner_low.value >= oracle.low.value - 1e-12 and inner_high.value <= oracle.high.value + 1e-12, (lo, hi)
+
+
+@settings(max_examples=15)
+@given(st.floats(0.02, 0.99), st.floats(1.005, 1.2245))
+def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):
+    oracle = bf.joint_box_extremes(lo, hi)
+    runtime = indices.global_indices(lo, hi)
+    assert runtime.mu_min == pytest.approx(oracle.low.value, rel=1e-8)
+    assert runtime.mu_max == pytest.approx(oracle.high.value, rel=1e-8)
+
+
+@pytest.mark.parametrize("lo, hi", [(0.4, SQRT_3_2), (0.4, 1.3), (0.9, 1.9)])
+def test_joint_limits_beyond_the_flat_singularity_are_reported_singular(lo, hi):
+    result = indices.global_indices(lo, hi)
+    assert result.singular and result.mu_max is None
+    assert bf.joint_box_extremes(lo, hi).singular
+
+
+def test_just_below_the_flat_singularity_is_regular():
+    assert not indices.global_indices(0.4, SQRT_3_2 - 1e-6).singular
+    assert not bf.joint_box_extremes(0.4, SQRT_3_2 - 1e-6).singular
+
+
+def test_indices_scale_with_the_link_length():
+    unit = indices.global_indices(0.4472, 1.1785)
+    scaled = indices.global_indices(0.4472 * 300, 1.1785 * 300, L=300)
+    assert scaled.mu_min == pytest.approx(unit.mu_min, rel=1e-12) and scaled.mu_max == pytest.approx(unit.mu_max, rel=1e-12)
+    assert scaled.where_min == pytest.approx(tuple(300 * v for v in unit.where_min))
+
+
+def test_critical_points_named_as_in_the_paper():
+    j_space_3 = indices.global_indices(0.4472, 1.1785)
+    assert (j_space_3.critical_min, j_space_3.critical_max) == ("Q-", "R-")
+    assert indices.global_indices(0.95, 1.2).critical_min == "Q+"
+    assert indices.global_indices(0.15, 1.2).critical_min == "R-"
+    assert indices.global_indices(0.05, 1.2).critical_min == "S-"
+
+
+@pytest.mark.parametrize(
+    "lo, hi, words",
+    [(0, 1.1, "rho_min must be positive"), (0.5, 0.4, "smaller than rho_max"), (0.5, 2.5, "at most 2L"), (1.1, 1.2, "contain the isotropic"), (float("nan"), 1.1, "finite")],
+)
+def test_meaningless_limits_are_refused(lo, hi, words):
+    with pytest.raises(InputError, match=words):
+        indices.global_indices(lo, hi)
+
+
+def test_indices_command_json(capsys):
+    assert main(["indices", "--rho-min", "0.4472", "--rho-max", "1.1785", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["critical_min"] == "Q-" and data["mu_max"] == pytest.approx(2.0000507, rel=1e-6)
+    assert main(["indices", "--rho-min", "0.4", "--rho-max", "1.3", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["singular"] is True and data["mu_max"] is None
+
+
+@pytest.mark.parametrize("argv", [["indices", "--rho-min", "inf", "--rho-max", "1.1"], ["indices", "--rho-min", "0.5"], ["constants", "--digits", "x"]])
+def test_indices_and_constants_errors_exit_2(capsys, argv):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1
