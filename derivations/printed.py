@@ -64,3 +64,40 @@ TABLE1 = {
     "P3": (sp.sqrt(sp.Rational(1, 3)), sp.sqrt(sp.Rational(4, 3)), sp.Integer(-1), sp.oo),
     "P4": (sp.sqrt(sp.Rational(1, 2)), sp.sqrt(sp.Rational(1, 2)), -sp.oo, sp.Integer(0)),
 }
+
+# ---- Section 4: dexterity along the Q-axis, eqs. (8)-(16) ----
+Delta = sp.symbols("Delta", positive=True)  # lower bound of the manipulability, (10)
+delta = sp.symbols("delta", positive=True)  # upper bound of the condition number, (12)
+lam = sp.symbols("lambda")  # eigenvalue variable of the characteristic equation of Section 4.2
+lam_min, lam_max = sp.symbols("lambda_min lambda_max", positive=True)  # bounds of (15)
+phi = sp.symbols("phi", real=True)  # the angle of the trigonometric roots of (10)
+
+# eq. (8): manipulability on the Q-axis, chi in ]-0.5, 1.0[
+EQ8 = (1 - chi) ** 2 * sp.Abs(1 + 2 * chi)
+
+# eq. (10) and the text after it: the cubic, and its two roots "closest to zero" (0.5 as printed, exact)
+EQ10_CUBIC = 2 * chi**3 - 3 * chi**2 + (1 - Delta)
+EQ10_PHI = sp.acos(1 - 2 * Delta)
+EQ10_ROOTS = (sp.Rational(1, 2) - sp.cos(phi / 3), sp.Rational(1, 2) + sp.cos(phi / 3 - sp.pi / 3))
+
+# Section 4.2: the characteristic equation det(J^-1 - lambda I) = 0 "rewritten as" this polynomial = 0,
+# and its roots lambda_1 = 1 + 2 chi, lambda_{2,3} = 1 - chi
+EQ12_CHARPOLY = lam**3 - 3 * lam**2 + 3 * (1 - chi**2) * lam - (1 - chi) ** 2 * (2 * chi + 1)
+EQ12_EIGENVALUES = (1 + 2 * chi, 1 - chi, 1 - chi)
+
+# eq. (13): the Q-axis condition number, as (expression, open-or-half-open interval of chi) pieces,
+# and its inverses chi_1 = -(delta - 1)/(2 delta + 1), chi_2 = (delta - 1)/(delta + 2)
+EQ13 = (
+    (1 + 3 * chi / (1 - chi), sp.Interval.open(0, 1)),
+    (1 - 3 * chi / (1 + 2 * chi), sp.Interval.Lopen(sp.Rational(-1, 2), 0)),
+)
+EQ13_INVERSES = (-(delta - 1) / (2 * delta + 1), (delta - 1) / (delta + 2))
+
+# Section 4.3: eigenvector of lambda_1 = 1 + 2 chi along the Q-axis; those of lambda_{2,3} perpendicular to it
+EQ15_AXIS = sp.Matrix([1, 1, 1])
+
+# eq. (16): the admissible range [chi_1, chi_2] for lambda_min <= lambda(rho, e) <= lambda_max
+EQ16 = (
+    sp.Max(1 - lam_max, (lam_min - 1) / 2),
+    sp.Min(1 - lam_min, (lam_max - 1) / 2),
+)
