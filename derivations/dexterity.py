@@ -190,17 +190,17 @@ def lattice() -> tuple[tuple[tuple[sp.Rational, ...], tuple[mpmath.mpf, ...]], .
     """(p, singular values of J^-1 descending, the square roots of the eigenvalues of J^-1 J^-T) at
     the points (i, j, k)/n of W0 other than p0, L = 1.
 
-    J^-1 (5) is homogeneous of degree 0 in (p, rho, L), so L = 1 covers every L. 15 digits
-    (a sampled check with wide margins, see eq14).
+    J^-1 (5) is homogeneous of degree 0 in (p, rho, L), so L = 1 covers every L. Double
+    precision (a sampled check with wide margins, see eq14).
     """
     n, unit = LATTICE_STEPS, {L: 1}
-    evaluate = sp.lambdify(P, [_numerator().subs(unit), *jacobian.inverse_jacobian().subs(_rho_of_p()).subs(unit)], "mpmath")
+    evaluate = sp.lambdify(P, [_numerator().subs(unit), *jacobian.inverse_jacobian().subs(_rho_of_p()).subs(unit)], "math")
     found = []
     with mpmath.workdps(15):
         for ijk in itertools.product(range(-n, n + 1), repeat=3):
             if not 0 < sum(c * c for c in ijk) < n * n:
                 continue
-            numerator, *entries = evaluate(*(mpmath.mpf(c) / n for c in ijk))
+            numerator, *entries = evaluate(*(c / n for c in ijk))
             if numerator >= 0:  # assembly mode m = +1 or the parallel singularity: not W0
                 continue
             A = mpmath.matrix([entries[0:3], entries[3:6], entries[6:9]])
@@ -499,7 +499,7 @@ def _eq14() -> Claim:
             "lambda(p, e) = |J^-1 e|^-1 ranges over [1/sigma_max, 1/sigma_min] of J^-1. sigma_max >= 1: the derived (5) "
             "has a unit diagonal, so |J^-1 e_i| >= 1, with equality for all i only if J^-1 = I, i.e. (sympy.solve of the "
             f"off-diagonal entries) at {text(identity_at)}: proved. sigma_min < 1 is sampled, not proved: at the "
-            f"{len(sampled)} points (i, j, k) L/{LATTICE_STEPS} of W0 other than p0 (mpmath eigsy of J^-1 J^-T, 15 digits) "
+            f"{len(sampled)} points (i, j, k) L/{LATTICE_STEPS} of W0 other than p0 (mpmath eigsy of J^-1 J^-T, double precision) "
             f"sigma_min <= {nstr(top[1][2])} (at {text(top[0])}) and sigma_max >= {nstr(bottom[1][0])} (at "
             f"{text(bottom[0])}). The supremum of sigma_min is 1, approached at the sphere points like L(-1,1,1)/sqrt(3) "
             f"(rho_x = 0, excluded by (2)), where J^-1 = {text(at_corner)} has singular values {text(corner_sigma)}"
@@ -560,8 +560,10 @@ def _eq16_range() -> Claim:
     )
 
 
-def claims() -> list[Claim]:
-    return [*_manipulability_claims(), *_condition_claims(), *_transmission_claims()]
+@cache
+def claims() -> tuple[Claim, ...]:
+    """Every claim of Section 4 (cached: the lattice and the symbolic checks take seconds)."""
+    return (*_manipulability_claims(), *_condition_claims(), *_transmission_claims())
 
 
 def module() -> Module:
