@@ -1,0 +1,63 @@
+"""`orthoglide qaxis`: joint limits from one dexterity bound on the Q-axis (Section 4)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from .cli_support import emit, number
+from .qaxis import QAxisLimits, QAxisPoint, qaxis_limits
+
+_INDICES = (
+    ("manipulability w (8)", "manipulability"),
+    ("condition number (13)", "condition"),
+    ("transmission min (15)", "transmission_min"),
+    ("transmission max (15)", "transmission_max"),
+)
+
+
+def _describe(limits: QAxisLimits) -> str:
+    if limits.criterion == "manipulability":
+        return f"manipulability w >= {limits.bounds[0]:g}"
+    if limits.criterion == "condition":
+        return f"condition number <= {limits.bounds[0]:g}"
+    return "transmission factors in [{:.10g}, {:.10g}]".format(*limits.bounds)
+
+
+def _text(limits: QAxisLimits) -> str:
+    ends: tuple[QAxisPoint, QAxisPoint] = (limits.q_plus, limits.q_minus)
+    lines = [
+        f"Q-axis limits for {_describe(limits)} (L = {limits.L:g})",
+        f"chi1 = {limits.chi1:.10g}  chi2 = {limits.chi2:.10g}",
+        f"rho in [{limits.rho_min:.10g}, {limits.rho_max:.10g}]",
+        f"p   in [{limits.p_min:.10g}, {limits.p_max:.10g}]",
+        f"{'':24}{'Q+ (chi1, rho_max)':>20}{'Q- (chi2, rho_min)':>20}",
+    ]
+    for label, key in _INDICES:
+        lines.append(f"{label:24}" + "".join(f"{getattr(end, key):>20.10g}" for end in ends))
+    return "\n".join(lines)
+
+
+def cmd_qaxis(args: argparse.Namespace) -> None:
+    limits = qaxis_limits(
+        manipulability=args.manipulability,
+        condition=args.condition,
+        transmission=args.transmission,
+        mu_min=args.mu_min,
+        mu_max=args.mu_max,
+        L=args.L,
+    )
+    emit(args, limits.as_dict(), _text(limits))
+
+
+def register(sub: Any) -> None:
+    """qaxis."""
+    p = sub.add_parser("qaxis", help="joint limits from one dexterity bound on the Q-axis, Section 4")
+    p.add_argument("--manipulability", type=number, metavar="D", help="lower bound on the manipulability, 0 < D < 1 (eq. 10)")
+    p.add_argument("--condition", type=number, metavar="K", help="upper bound on the condition number, K > 1 (eq. 12)")
+    p.add_argument("--transmission", type=number, metavar="MU", help="transmission factors in [MU, 1/MU], 0 < MU < 1 (eq. 15)")
+    p.add_argument("--mu-min", type=number, metavar="A", help="with --mu-max: transmission factors in [A, B], 0 < A < 1")
+    p.add_argument("--mu-max", type=number, metavar="B", help="with --mu-min: B > 1")
+    p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_qaxis)

@@ -1,0 +1,137 @@
+"""The Q-axis technique of Section 4: joint limits from one dexterity bound along the bisector.
+
+Exactly one criterion is given: a lower bound on the manipulability (10), an upper bound on
+the condition number (12), or bounds on the velocity transmission factor (15), symmetric
+[mu, 1/mu] or general [mu_min, mu_max]. The admissible chi form [chi1, chi2] (chi1 < 0 < chi2);
+its ends are the points Q+ (chi1: rho_max, p_max) and Q- (chi2: rho_min, p_min), since
+rho(chi) and p(chi) decrease (Section 3.2).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from .errors import InputError
+from .generated import dexterity as _gen
+from .generated import jacobian as _gen_jacobian
+from .validate import in_interval, positive
+
+
+@dataclass(frozen=True)
+class QAxisPoint:
+    """A point p (1,1,1), rho (1,1,1) of the Q-axis with its dexterity indices."""
+
+    chi: float
+    rho: float
+    p: float
+    manipulability: float  # eq. (8)
+    condition: float  # eq. (13)
+    transmission_min: float  # smallest of |J^-1 e|^-1 over unit e, eq. (15)
+    transmission_max: float  # largest
+
+
+@dataclass(frozen=True)
+class QAxisLimits:
+    """Joint and Cartesian limits given by a dexterity criterion on the Q-axis (Section 4)."""
+
+    criterion: str  # "manipulability", "condition" or "transmission"
+    bounds: tuple[float, ...]  # (Delta,), (delta,) or (lambda_min, lambda_max)
+    L: float
+    q_plus: QAxisPoint  # chi1: rho_max, p_max
+    q_minus: QAxisPoint  # chi2: rho_min, p_min
+
+    @property
+    def chi1(self) -> float:
+        return self.q_plus.chi
+
+    @property
+    def chi2(self) -> float:
+        return self.q_minus.chi
+
+    @property
+    def rho_min(self) -> float:
+        return self.q_minus.rho
+
+    @property
+    def rho_max(self) -> float:
+        return self.q_plus.rho
+
+    @property
+    def p_min(self) -> float:
+        return self.q_minus.p
+
+    @property
+    def p_max(self) -> float:
+        return self.q_plus.p
+
+    def as_dict(self) -> dict[str, Any]:
+        ends = {k: getattr(self, k) for k in ("chi1", "chi2", "rho_min", "rho_max", "p_min", "p_max")}
+        return {"criterion": self.criterion, "bounds": list(self.bounds), "L": self.L, **ends,
+                "q_plus": asdict(self.q_plus), "q_minus": asdict(self.q_minus)}
+
+
+_CHI_RANGE = {
+    "manipulability": _gen.chi_range_from_manipulability,  # eq. (10), corrected chi2
+    "condition": _gen.chi_range_from_condition,  # eq. (13)
+    "transmission": _gen.chi_range_from_transmission,  # eq. (16), corrected
+}
+
+
+def qaxis_limits(
+    *,
+    manipulability: Any = None,
+    condition: Any = None,
+    transmission: Any = None,
+    mu_min: Any = None,
+    mu_max: Any = None,
+    L: Any = 1.0,
+) -> QAxisLimits:
+    """Joint limits [rho_min, rho_max] and Cartesian limits [p_min, p_max] on the Q-axis (Section 4).
+
+    Give exactly one criterion: `manipulability` = Delta in (0, 1) (w >= Delta, eq. 10),
+    `condition` = delta > 1 (cond <= delta, eq. 12), `transmission` = mu in (0, 1) (the
+    factors in [mu, 1/mu], eq. 15), or `mu_min` in (0, 1) with `mu_max` > 1. Raises
+    InputError naming the offending argument.
+    """
+    L = positive("L", L)
+    criterion, bounds = _criterion(
+        {"manipulability": manipulability, "condition": condition, "transmission": transmission, "mu_min": mu_min, "mu_max": mu_max}
+    )
+    chi1, chi2 = (float(c) for c in _CHI_RANGE[criterion](*bounds))
+    return QAxisLimits(criterion, bounds, L, q_plus=qaxis_point(chi1, L), q_minus=qaxis_point(chi2, L))
+
+
+def _criterion(given: dict[str, Any]) -> tuple[str, tuple[float, ...]]:
+    """The criterion and its checked bounds; InputError unless exactly one criterion is given."""
+    names = {name for name, value in given.items() if value is not None}
+    if names == {"manipulability"}:
+        return "manipulability", (in_interval("manipulability", given["manipulability"], 0, 1),)
+    if names == {"condition"}:
+        return "condition", (in_interval("condition", given["condition"], 1, math.inf),)
+    if names == {"transmission"}:
+        mu = in_interval("transmission", given["transmission"], 0, 1)
+        return "transmission", (mu, 1 / mu)
+    if names == {"mu_min", "mu_max"}:
+        return "transmission", (in_interval("mu_min", given["mu_min"], 0, 1), in_interval("mu_max", given["mu_max"], 1, math.inf))
+    listed = ", ".join(name for name in given if name in names) or "none"
+    raise InputError(
+        f"give exactly one criterion: manipulability, condition, transmission, or mu_min with mu_max (got {listed})"
+    )
+
+
+def qaxis_point(chi: float, L: float = 1.0) -> QAxisPoint:
+    """The Q-axis point of parameter chi in (-1/2, 1) with its indices (8), (13), (15)."""
+    chi = in_interval("chi", chi, -0.5, 1)
+    L = positive("L", L)
+    factors = [float(f) for f in _gen.qaxis_transmission_factors(chi)]
+    return QAxisPoint(
+        chi=chi,
+        rho=float(_gen_jacobian.qaxis_rho_from_chi(chi, L)),
+        p=float(_gen_jacobian.qaxis_p_from_chi(chi, L)),
+        manipulability=float(_gen.qaxis_manipulability(chi)),
+        condition=float(_gen.qaxis_condition_number(chi)),
+        transmission_min=min(factors),
+        transmission_max=max(factors),
+    )
