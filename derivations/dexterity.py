@@ -98,9 +98,14 @@ def manipulability_roots() -> tuple[tuple[sp.Expr, sp.Interval], ...]:
     By `chebyshev_identity` a root is chi = 1/2 + cos(theta) with cos(3 theta) = 2 Delta - 1 =
     cos(pi - phi), i.e. theta_k = (pi - phi)/3 + 2 pi k/3. Sorted by position on the chi axis.
     """
-    roots = [sp.simplify(sp.Rational(1, 2) + sp.cos((sp.pi - phi) / 3 + 2 * sp.pi * k / 3)) for k in range(3)]
+    roots = [sp.simplify(sp.Rational(1, 2) + sp.cos(_theta(k))) for k in range(3)]
     ranged = [(r, function_range(r, phi, sp.Interval.open(0, sp.pi))) for r in roots]
     return tuple(sorted(ranged, key=lambda e: e[1].inf))
+
+
+def _theta(k: int) -> sp.Expr:
+    """The k-th solution theta of cos(3 theta) = cos(pi - phi) with cos(theta) distinct, k = 0, 1, 2."""
+    return (sp.pi - phi) / 3 + 2 * sp.pi * k / 3
 
 
 def _in_delta(expr: sp.Expr) -> sp.Expr:
@@ -266,7 +271,7 @@ def _eq9() -> Claim:
         "det(J^-1(p0)) = 1; det(J^-1(p)) < 1 if p != p0",
         f"det J^-1 = {text(1 + quadratic)} + O(|p|^3) near p0; det J^-1 = {text(on_x_axis)} on the x-axis; "
         f"on the Q-axis 1 - det J^-1 = {text(excess)}",
-        holds=at_p0 == 1 and len(values) == len(points) and all(v < 1 for v in values.values()),
+        holds=at_p0 == 1 and not any(v >= 1 for v in values.values()),  # refuted by a W0 point with det >= 1
         holds_on=QAXIS if on_axis else None,
         method="symbolic",
         evidence=(
@@ -287,7 +292,7 @@ def _manipulability_root_claims() -> Iterator[Claim]:
     roots = manipulability_roots()
     (chi1, range1), (chi2, range2), (chi3, range3) = roots
     _, printed2 = printed.EQ10_ROOTS
-    residuals = [sp.simplify(sp.cos(3 * ((sp.pi - phi) / 3 + 2 * sp.pi * k / 3)) + sp.cos(phi)) for k in range(3)]
+    residuals = [sp.simplify(sp.cos(3 * _theta(k)) + sp.cos(phi)) for k in range(3)]
     where_printed = check_equal(printed2, chi3, {phi: (sp.Rational(1, 10), 3)})
     at_one = [sp.limit(r, phi, sp.pi, "-") for r, _ in roots]
     yield compare(
@@ -373,27 +378,31 @@ def _eq11() -> Claim:
     rows_are_bars = all(sp.simplify(J[i, :].T * (P[i] - RHO[i]) - bar(i)) == sp.zeros(3, 1) for i in range(3))
     orthogonal = [sp.expand((bar(i).T * bar(j))[0]) for i, j in ((0, 1), (0, 2), (1, 2))]
     poses = sp.solve([*constraint_equations(), *orthogonal], [*P, *RHO], dict=True)
-    singular = []
+    numerator = sp.fraction(sp.factor(jacobian.inverse_jacobian_det()))[0]
+    found = []
     for pose in poses:
-        sigma = sorted({sp.simplify(v) for v in (J.subs(pose) * J.subs(pose).T).eigenvals()})
-        inside = sp.simplify(sum(pose[s] ** 2 for s in P) - L**2)
-        singular.append((pose, sigma, inside))
-    isotropic_in_sphere = [pose for pose, sigma, inside in singular if len(sigma) == 1 and inside.is_negative]
+        at = J.subs(pose)
+        sigma = sorted({sp.sqrt(sp.simplify(v)) for v in (at * at.T).eigenvals()})
+        found.append((pose, at, sigma, sp.simplify(sum(pose[s] ** 2 for s in P) - L**2), sp.sign(numerator.subs(pose))))
+    in_sphere = [pose for pose, _, sigma, outside, _ in found if len(sigma) == 1 and outside.is_negative]
     return verdict_from(
         "eq11",
         SECTION_COND,
         "cond(J^-1) = 1 at p0 and > 1 at every other point",
         "cond(J^-1(p0)) = 1; cond(J^-1(p)) > 1 if p != p0",
-        "isotropic poses (orthogonal bars): "
-        + "; ".join(f"{text(pose)}, eigenvalues of J^-1 J^-T {text(s)}, |p|^2 - L^2 = {text(d)}" for pose, s, d in singular),
-        holds=rows_are_bars and isotropic_in_sphere == [{**ZERO, rx: L, ry: L, rz: L}],
+        "poses with orthogonal bars: "
+        + "; ".join(
+            f"{text(pose)}: J^-1 = {text(at.tolist())}, singular values {text(sigma)}, |p|^2 - L^2 = {text(outside)}, "
+            f"assembly mode m = {text(mode)}"
+            for pose, at, sigma, outside, mode in found
+        ),
+        holds=rows_are_bars and in_sphere == [{**ZERO, rx: L, ry: L, rz: L}],
         method="symbolic",
         evidence=(
             "row i of the derived (5) is bar_i/(p_i - rho_i) (checked), so J^-1 J^-T = c^2 I needs the three bars "
-            "mutually orthogonal; sympy.solve of eq. (1) with bar_i . bar_j = 0 (rho > 0) gives only the poses listed, "
-            "both with J^-1 J^-T a multiple of I. The second, p = (2L/3)(1,1,1), rho = (L,L,L), J^-1 = "
-            "[[1,-2,-2],[-2,1,-2],[-2,-2,1]] with all singular values 3, lies outside the sphere S_L (assembly mode "
-            "m = +1); within S_L, hence in W0, p0 is the only isotropic point"
+            "mutually orthogonal; sympy.solve of eq. (1) with bar_i . bar_j = 0 (rho > 0) gives only the poses listed "
+            "under derived. Each is isotropic (one singular value), but only p0 lies inside the sphere S_L; the other "
+            "is in the assembly mode m = +1 outside it. So (11) holds in S_L, hence in W0, and fails at that second pose"
         ),
     )
 
@@ -443,7 +452,6 @@ def _condition_piecewise_claims() -> Iterator[Claim]:
             f"chi2 = {text(ends[2])}, 1 - chi2 = {text(ends[3])}: -1/2 < chi1 < 0 < chi2 < 1 for every delta > 1; " + how
         ),
     )
-
 
 
 def _transmission_claims() -> Iterator[Claim]:
@@ -501,7 +509,7 @@ def _eq14() -> Claim:
             f"off-diagonal entries) at {text(identity_at)}: proved. sigma_min < 1 is sampled, not proved: at the "
             f"{len(sampled)} points (i, j, k) L/{LATTICE_STEPS} of W0 other than p0 (mpmath eigsy of J^-1 J^-T, double precision) "
             f"sigma_min <= {nstr(top[1][2])} (at {text(top[0])}) and sigma_max >= {nstr(bottom[1][0])} (at "
-            f"{text(bottom[0])}). The supremum of sigma_min is 1, approached at the sphere points like L(-1,1,1)/sqrt(3) "
+            f"{text(bottom[0])}). The margin closes at the boundary: sigma_min -> 1 at the sphere points like L(-1,1,1)/sqrt(3) "
             f"(rho_x = 0, excluded by (2)), where J^-1 = {text(at_corner)} has singular values {text(corner_sigma)}"
         ),
     )
