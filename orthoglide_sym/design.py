@@ -1,0 +1,235 @@
+"""The three design strategies of Table 3 (Sections 5.3 and 6): link length and joint limits for a cube.
+
+Stage (i) works on the unit manipulator (L = 1): the Q-axis technique of Section 4 gives the
+vertices Q+, Q-, and each strategy turns them into joint limits and a cube; stage (ii)
+scales everything by L = C / (p_max - p_min), the cube edge over the normalised edge (the
+paper writes c/delta_rho, which does not reproduce its own Table 4: claim sec6-scaling).
+The transmission ranges reported are searched over the actual workspaces (`extremes`),
+never taken from the closed forms.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from .errors import InputError
+from .extremes import Box, extreme
+from .generated import critical_points as _cp
+from .generated import global_indices as _gi
+from .indices import is_singular
+from .qaxis import qaxis_limits
+from .validate import in_interval, positive
+
+STRATEGIES = (1, 2, 3)
+BISECTION_STEPS = 40
+SPEC_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class Criterion:
+    """A dexterity specification: transmission bounds [low, high], w >= D, or cond <= K."""
+
+    index: str  # "transmission", "manipulability" or "condition"
+    low: float | None = None
+    high: float | None = None
+
+    @property
+    def symmetric(self) -> bool:
+        """Symmetric transmission bounds [mu, 1/mu] (eq. 35), for which (36) is closed-form."""
+        return self.index == "transmission" and self.low is not None and self.high is not None and abs(self.low * self.high - 1) < 1e-15
+
+    def qaxis(self) -> Any:
+        if self.index == "transmission":
+            return qaxis_limits(mu_min=self.low, mu_max=self.high)
+        if self.index == "manipulability":
+            return qaxis_limits(manipulability=self.low)
+        return qaxis_limits(condition=self.high)
+
+    def met(self, box: Box) -> bool:
+        """Does the whole box (W_rho or W_p) meet the specification?"""
+        if box.coordinates == "joint" and is_singular(box):
+            return False
+        ok = True
+        if self.low is not None:
+            ok &= extreme(box, self.index, "min").value >= self.low * (1 - SPEC_TOLERANCE)
+        if ok and self.high is not None:
+            ok &= extreme(box, self.index, "max").value <= self.high * (1 + SPEC_TOLERANCE)
+        return bool(ok)
+
+    def describe(self) -> str:
+        if self.index == "transmission":
+            return f"transmission factors in [{self.low:g}, {self.high:g}]"
+        if self.index == "manipulability":
+            return f"manipulability >= {self.low:g}"
+        return f"condition number <= {self.high:g}"
+
+
+def criterion(*, mu: Any = None, mu_min: Any = None, mu_max: Any = None, manipulability: Any = None, condition: Any = None) -> Criterion:
+    """Exactly one specification: mu (symmetric [mu, 1/mu]), mu_min with mu_max, manipulability or condition."""
+    given = {k: v for k, v in dict(mu=mu, mu_min=mu_min, mu_max=mu_max, manipulability=manipulability, condition=condition).items() if v is not None}
+    kinds = {"mu"} & given.keys(), {"mu_min", "mu_max"} & given.keys(), {"manipulability"} & given.keys(), {"condition"} & given.keys()
+    if sum(bool(k) for k in kinds) != 1:
+        raise InputError("give exactly one criterion: mu, mu_min with mu_max, manipulability, or condition" + (f" (got {', '.join(given)})" if given else ""))
+    if "mu" in given:
+        m = in_interval("mu", mu, 0.0, 1.0)
+        return Criterion("transmission", m, 1.0 / m)
+    if kinds[1]:
+        if not {"mu_min", "mu_max"} <= given.keys():
+            raise InputError("mu_min and mu_max must be given together")
+        return Criterion("transmission", in_interval("mu_min", mu_min, 0.0, 1.0), in_interval("mu_max", mu_max, 1.0, np.inf))
+    if "manipulability" in given:
+        return Criterion("manipulability", low=in_interval("manipulability", manipulability, 0.0, 1.0))
+    return Criterion("condition", high=in_interval("condition", condition, 1.0, np.inf))
+
+
+# ------------------------------------------------------------------------------------------- geometry
+
+
+def cube_joint_range(p_min: float, p_max: float) -> tuple[float, float]:
+    """Joint values spanned by the cube [p_min, p_max]^3 (p_min <= 0 <= p_max), eq. (39) generalised.
+
+    The smallest, p_min + sqrt(1 - 2 max(p_min^2, p_max^2)), is at a vertex next to Q-; the largest,
+    p_max + 1, at the face point S+ of the cube (the other two coordinates 0).
+    """
+    m = max(p_min**2, p_max**2)
+    return p_min + float(np.sqrt(1.0 - 2.0 * m)), p_max + 1.0
+
+
+def largest_cube(rho_min: float, rho_max: float) -> tuple[float, float]:
+    """The largest cube inside W_rho (Proposition 2): p_max = rho_max - 1 and the smallest p_min it allows.
+
+    With |p_min| >= p_max the binding vertex is Q-, p_min = p(Q-) of eq. (17); otherwise the vertex
+    (p_min, p_max, p_max) binds, p_min = rho_min - sqrt(1 - 2 p_max^2).
+    """
+    p_max = rho_max - 1.0
+    p_min = float(_cp.q_point_coordinate(rho_min))
+    if -p_min < p_max:
+        p_min = rho_min - float(np.sqrt(1.0 - 2.0 * p_max**2))
+    return p_min, p_max
+
+
+def _bisect(ok: Callable[[float], bool], bad: float, good: float) -> float:
+    """The point of [bad, good] closest to `bad` where ok holds, assuming ok is monotone along the segment."""
+    for _ in range(BISECTION_STEPS):
+        mid = (bad + good) / 2
+        bad, good = (bad, mid) if ok(mid) else (mid, good)
+    return good
+
+
+def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
+    """Strategy 3, step (i): joint limits whose whole W_rho meets the specification.
+
+    From the Q-axis limits, rho_min is raised (bisection: W_rho shrinks as rho_min grows) until W_rho
+    meets it; if even rho_min -> 1 does not, rho_max is lowered likewise. For the symmetric transmission
+    bounds this reproduces eq. (36), checked in the tests.
+    """
+    lo, hi = q.rho_min, q.rho_max
+    if spec.met(Box(lo, hi)):
+        return lo, hi
+    if not spec.met(Box(1.0 - 1e-9, hi)):
+        hi = _bisect(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
+    return _bisect(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9), hi
+
+
+# ------------------------------------------------------------------------------------------- designs
+
+
+@dataclass(frozen=True)
+class StrategyDesign:
+    """One row of Table 4 (lengths in the unit of the cube).
+
+    rho_sum_max is the software limit rho_x + rho_y + rho_z <= rho_sum_max that makes a singular W_rho
+    regular; it is None when W_rho is regular, and also when W_rho is singular and no such limit
+    helps (strategy 1 with mu below ~0.2929).
+    """
+
+    strategy: int
+    L: float
+    rho_min: float
+    rho_max: float
+    delta_rho: float
+    p_min: float
+    p_max: float
+    c_over_delta_rho: float
+    mu_cube: tuple[float, float]
+    mu_joint_space: tuple[float, float] | None
+    joint_space_singular: bool
+    rho_sum_max: float | None
+    mu_joint_space_constrained: tuple[float, float] | None
+
+    def as_dict(self) -> dict[str, Any]:
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()}
+
+
+@dataclass(frozen=True)
+class Design:
+    cube: float
+    spec: Criterion
+    strategies: tuple[StrategyDesign, ...]
+
+
+def _range(box: Box, index: str = "transmission") -> tuple[float, float]:
+    return (extreme(box, index, "min").value, extreme(box, index, "max").value)
+
+
+def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, float, float | None]:
+    """(rho_min, rho_max, p_min, p_max, rho_sum_max) of the unit manipulator, Table 3."""
+    q = spec.qaxis()
+    if strategy == 1:
+        # cube with vertices Q+, Q-; joint limits widened to contain it, eq. (39)
+        p_min, p_max = q.p_min, q.p_max
+        rho_min, rho_max = cube_joint_range(p_min, p_max)
+        # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+); it removes the singularities only
+        # for mu above ~0.2929 (tests): below, no limit on the joint sum helps and none is reported
+        sum_max = 3.0 * q.rho_max
+        if not is_singular(Box(rho_min, rho_max)) or is_singular(Box(rho_min, rho_max, rho_sum_max=sum_max)):
+            sum_max = None
+        return rho_min, rho_max, p_min, p_max, sum_max
+    if strategy == 2:
+        rho_min, rho_max = q.rho_min, q.rho_max
+    elif spec.symmetric:
+        mu = spec.low
+        rho_min, rho_max = float(_gi.symmetric_rho_min(mu)), float(_gi.symmetric_rho_max(mu))  # eq. (36)
+    else:
+        rho_min, rho_max = joint_space_limits(spec, q)
+    p_min, p_max = largest_cube(rho_min, rho_max)
+    return rho_min, rho_max, p_min, p_max, None
+
+
+def strategy_design(strategy: int, spec: Criterion, cube: float) -> StrategyDesign:
+    rho_min, rho_max, p_min, p_max, sum_max = unit_limits(strategy, spec)
+    L = cube / (p_max - p_min)  # stage (ii): scale so that the cube edge is `cube`
+    joint = Box(rho_min, rho_max)
+    singular = is_singular(joint)
+    constrained = Box(rho_min, rho_max, rho_sum_max=sum_max) if sum_max is not None else None
+    return StrategyDesign(
+        strategy=strategy,
+        L=L,
+        rho_min=rho_min * L,
+        rho_max=rho_max * L,
+        delta_rho=(rho_max - rho_min) * L,
+        p_min=p_min * L,
+        p_max=p_max * L,
+        c_over_delta_rho=cube / ((rho_max - rho_min) * L),
+        mu_cube=_range(Box(p_min, p_max, "cartesian")),
+        mu_joint_space=None if singular else _range(joint),
+        joint_space_singular=singular,
+        rho_sum_max=None if sum_max is None else sum_max * L,
+        mu_joint_space_constrained=None if constrained is None else _range(constrained),
+    )
+
+
+def design(cube: Any, *, strategy: Any = None, **spec: Any) -> Design:
+    """Designs for a cube of edge `cube` and one specification (see `criterion`), one per strategy.
+
+    `strategy` is 1, 2 or 3 (default: all three).
+    """
+    c = positive("cube", cube)
+    if strategy is not None and strategy not in STRATEGIES:
+        raise InputError(f"strategy must be 1, 2 or 3, got {strategy!r}")
+    chosen = STRATEGIES if strategy is None else (strategy,)
+    s = criterion(**spec)
+    return Design(c, s, tuple(strategy_design(k, s, c) for k in chosen))

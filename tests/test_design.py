@@ -1,0 +1,198 @@
+"""The three design strategies (Table 3), Section 6, Table 4, the prototype, and Propositions 1-2 and the
+Corollary as properties, checked by brute force (tests/bruteforce.py), not by the closed forms."""
+
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from orthoglide_sym import design as dz
+from orthoglide_sym.cli import main
+from orthoglide_sym.errors import InputError
+
+from . import bruteforce as bf
+
+mus = st.floats(0.2, 0.95)
+
+
+def _unit(s):
+    """The design scaled back to L = 1."""
+    return {k: getattr(s, k) / s.L for k in ("rho_min", "rho_max", "p_min", "p_max")}
+
+
+@pytest.fixture(scope="module")
+def table4():
+    return dz.design(1.0, mu=0.5)
+
+
+def test_table4_numbers_come_out_of_the_design(table4):
+    printed = {1: (1.553, 0.634, 1.919, 1.285, 0.7782), 2: (1.704, 0.696, 2.009, 1.313, 0.7618), 3: (1.764, 0.789, 2.079, 1.290, 0.7752)}
+    for s in table4.strategies:
+        got = (s.L, s.rho_min, s.rho_max, s.delta_rho, s.c_over_delta_rho)
+        for g, p in zip(got, printed[s.strategy]):
+            assert round(g, len(str(p).split(".")[1])) == pytest.approx(p, abs=1e-12), (s.strategy, got)
+    s1, s2, s3 = table4.strategies
+    assert s1.joint_space_singular and s1.mu_joint_space is None
+    assert s2.mu_joint_space == pytest.approx((0.5, 2.1583124), abs=1e-6)
+    assert s3.mu_cube == pytest.approx((0.5182334, 1.8685171), abs=1e-6)
+
+
+def test_reported_ranges_equal_brute_force_over_the_actual_workspaces(table4):
+    for s in table4.strategies:
+        u = _unit(s)
+        cube = bf.cube_extremes(u["p_min"], u["p_max"])
+        assert s.mu_cube == pytest.approx((cube.low.value, cube.high.value), rel=1e-8)
+        joint = bf.joint_box_extremes(u["rho_min"], u["rho_max"])
+        assert s.joint_space_singular == joint.singular
+        if s.mu_joint_space is not None:
+            assert s.mu_joint_space == pytest.approx((joint.low.value, joint.high.value), rel=1e-8)
+        if s.rho_sum_max is not None:
+            cut = bf.joint_box_extremes(u["rho_min"], u["rho_max"], rho_sum_max=s.rho_sum_max / s.L)
+            assert not cut.singular
+            assert s.mu_joint_space_constrained == pytest.approx((cut.low.value, cut.high.value), rel=1e-8)
+
+
+def test_the_prototype(capsys):
+    assert main(["design", "--cube", "200", "--mu", "0.5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["cube"] == 200 and data["mu"] == [0.5, 2.0]
+    keys = {"strategy", "L", "rho_min", "rho_max", "delta_rho", "p_min", "p_max", "c_over_delta_rho", "mu_cube", "mu_joint_space",
+            "joint_space_singular", "rho_sum_max", "mu_joint_space_constrained"}
+    assert all(set(s) == keys for s in data["strategies"])
+    lengths = [round(s["L"], 1) for s in data["strategies"]]
+    assert lengths == [310.6, 340.9, 352.8]
+    s1 = data["strategies"][0]
+    assert (round(s1["rho_min"], 1), round(s1["rho_max"], 1), round(s1["rho_sum_max"], 1)) == (126.8, 383.8, 1098.1)
+    assert [round(v, 2) for v in s1["mu_joint_space_constrained"]] == [0.5, 2.16]
+
+
+@settings(max_examples=12)
+@given(mus)
+def test_proposition1_bounds_at_the_q_vertices_hold_throughout_the_cube(mu):
+    s1 = dz.design(1.0, mu=mu, strategy=1).strategies[0]
+    u = _unit(s1)
+    cube = bf.cube_extremes(u["p_min"], u["p_max"])
+    assert cube.low.value >= mu * (1 - 1e-9) and cube.high.value <= (1 / mu) * (1 + 1e-9)
+    # ... and the bounds are reached at the vertices: the cube is no larger than it needs to be
+    assert cube.low.value == pytest.approx(mu, rel=1e-7) or cube.high.value == pytest.approx(1 / mu, rel=1e-7)
+
+
+@settings(max_examples=12)
+@given(mus, st.floats(0.0, 1.0), st.floats(0.0, 1.0))
+def test_proposition1_holds_for_every_cube_between_the_q_vertices(mu, a, b):
+    """A cube whose Q-axis vertices meet [mu, 1/mu] (any cube inside the strategy-1 cube around 0) meets them everywhere."""
+    u = _unit(dz.design(1.0, mu=mu, strategy=1).strategies[0])
+    p_min, p_max = u["p_min"] * (0.05 + 0.95 * a), u["p_max"] * (0.05 + 0.95 * b)
+    cube = bf.cube_extremes(p_min, p_max)
+    vertices = [bf.cube_extremes(v, v) for v in (p_min, p_max)]
+    assert cube.low.value == pytest.approx(min(v.low.value for v in vertices), rel=1e-8)
+    assert cube.high.value == pytest.approx(max(v.high.value for v in vertices), rel=1e-8)
+
+
+@settings(max_examples=10)
+@given(mus)
+def test_proposition1_converse_a_larger_cube_breaks_the_bounds(mu):
+    u = _unit(dz.design(1.0, mu=mu, strategy=1).strategies[0])
+    grown = bf.cube_extremes(u["p_min"] - 1e-3, u["p_max"] + 1e-3)
+    assert grown.low.value < mu or grown.high.value > 1 / mu
+
+
+@settings(max_examples=10)
+@given(mus)
+def test_proposition2_the_cube_fits_w_rho_and_is_the_largest(mu):
+    s2 = dz.design(1.0, mu=mu, strategy=2).strategies[0]
+    u = _unit(s2)
+    assert bf.cube_inside_joint_box(u["p_min"], u["p_max"], u["rho_min"], u["rho_max"]).inside
+    eps = 1e-6
+    assert not bf.cube_inside_joint_box(u["p_min"] - eps, u["p_max"], u["rho_min"], u["rho_max"]).inside
+    assert not bf.cube_inside_joint_box(u["p_min"], u["p_max"] + eps, u["rho_min"], u["rho_max"]).inside
+    largest = bf.largest_cube_in_joint_box(u["rho_min"], u["rho_max"])
+    assert largest.free.side == pytest.approx(u["p_max"] - u["p_min"], abs=1e-8)
+
+
+@settings(max_examples=10)
+@given(mus)
+def test_corollary_strategy3_meets_the_bounds_in_w_rho_and_in_its_cube(mu):
+    s3 = dz.design(1.0, mu=mu, strategy=3).strategies[0]
+    u = _unit(s3)
+    joint = bf.joint_box_extremes(u["rho_min"], u["rho_max"])
+    cube = bf.cube_extremes(u["p_min"], u["p_max"])
+    for e in (joint, cube):
+        assert e.low.value >= mu * (1 - 1e-9) and e.high.value <= (1 / mu) * (1 + 1e-9)
+    # W_rho is tight: one of its bounds is reached
+    assert joint.low.value == pytest.approx(mu, rel=1e-7) or joint.high.value == pytest.approx(1 / mu, rel=1e-7)
+
+
+def test_the_software_limit_of_section6_stops_working_below_mu_0_2929():
+    """Finding: rho_x + rho_y + rho_z <= 3 rho(Q+) clears strategy 1's W_rho for mu = 0.5 but not for small mu."""
+    for mu, works in ((0.25, False), (0.29, False), (0.296, True), (0.5, True)):
+        s = dz.design(1.0, mu=mu, strategy=1).strategies[0]
+        u = _unit(s)
+        cut = bf.joint_box_extremes(u["rho_min"], u["rho_max"], rho_sum_max=3 * dz.qaxis_limits(transmission=mu).rho_max)
+        assert cut.singular is not works and (s.rho_sum_max is not None) is works, mu
+
+
+def test_strategy1_is_singular_exactly_below_the_threshold():
+    for mu, singular in ((0.52, True), (0.5259, True), (0.5260, False), (0.6, False)):
+        s = dz.design(1.0, mu=mu, strategy=1).strategies[0]
+        assert s.joint_space_singular is singular, mu
+
+
+def test_strategy2_leaves_the_specification_outside_the_cube_exactly_below_mu_star():
+    for mu, outside in ((0.53, True), (0.5386, True), (0.5388, False), (0.7, False)):
+        s = dz.design(1.0, mu=mu, strategy=2).strategies[0]
+        assert (s.mu_joint_space[1] > 1 / mu * (1 + 1e-9)) is outside, mu
+
+
+def test_non_symmetric_bounds_strategy3_checked_by_brute_force():
+    s3 = dz.design(1.0, mu_min=0.4, mu_max=1.8, strategy=3).strategies[0]
+    u = _unit(s3)
+    joint = bf.joint_box_extremes(u["rho_min"], u["rho_max"])
+    assert joint.low.value >= 0.4 * (1 - 1e-9) and joint.high.value <= 1.8 * (1 + 1e-9)
+    assert joint.high.value == pytest.approx(1.8, rel=1e-6) or joint.low.value == pytest.approx(0.4, rel=1e-6)
+    assert bf.cube_inside_joint_box(u["p_min"], u["p_max"], u["rho_min"], u["rho_max"]).inside
+
+
+@pytest.mark.parametrize("spec, index, check", [({"manipulability": 0.6}, "manipulability", lambda e: e.low.value >= 0.6 * (1 - 1e-9)),
+                                                 ({"condition": 3.0}, "condition", lambda e: e.high.value <= 3.0 * (1 + 1e-9))])
+def test_manipulability_and_condition_designs_checked_by_brute_force(spec, index, check):
+    d = dz.design(1.0, **spec)
+    for s in d.strategies:
+        u = _unit(s)
+        assert check(bf.cube_extremes(u["p_min"], u["p_max"], index=index)), s.strategy
+    u = _unit(d.strategies[2])
+    assert check(bf.joint_box_extremes(u["rho_min"], u["rho_max"], index=index))
+
+
+def test_symmetric_bounds_by_bisection_reproduce_eq36():
+    """The numeric strategy-3 search, fed symmetric bounds as a general pair, lands on the closed form (36)."""
+    spec = dz.Criterion("transmission", 0.5, 2.0 * (1 + 1e-12))
+    lo, hi = dz.joint_space_limits(spec, spec.qaxis())
+    assert (lo, hi) == pytest.approx((0.4472136, 1.1785113), abs=1e-6)
+
+
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["design", "--cube", "200", "--mu", "1.5"], "mu must lie in (0, 1)"),
+        (["design", "--cube", "-1", "--mu", "0.5"], "cube must be positive"),
+        (["design", "--cube", "nan", "--mu", "0.5"], "finite number"),
+        (["design", "--cube", "200"], "exactly one criterion"),
+        (["design", "--cube", "200", "--mu", "0.5", "--condition", "3"], "exactly one criterion"),
+        (["design", "--cube", "200", "--mu-min", "0.5"], "together"),
+        (["design", "--cube", "200", "--mu-min", "1.2", "--mu-max", "2"], "mu_min must lie"),
+        (["design", "--cube", "200", "--mu-min", "0.5", "--mu-max", "0.9"], "mu_max must lie"),
+        (["design", "--cube", "200", "--mu", "0.5", "--strategy", "4"], "expected 1, 2 or 3"),
+    ],
+)
+def test_design_bad_input_one_line_exit_2(capsys, argv, words):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and words in err, err
+
+
+def test_design_api_refuses_unknown_strategy():
+    with pytest.raises(InputError, match="strategy"):
+        dz.design(1.0, mu=0.5, strategy=0)
