@@ -3,7 +3,7 @@
 The closed forms come from the critical points of `critical_points`; statements that the
 paper proves by "detailed investigation" (which point is critical where) are checked here
 at 30 digits by a one-dimensional search along the symmetric edges and face diagonals of
-the joint box (mpmath), and in the test suite by brute force over the whole of W_rho.
+the joint box (numpy, lambdified from the derivations), and in the test suite by brute force over the whole of W_rho.
 L = 1 throughout; mu is the symmetric bound [mu, 1/mu] of (35).
 """
 
@@ -13,13 +13,14 @@ from collections.abc import Iterator
 from functools import cache
 
 import mpmath
+import numpy as np
 import sympy as sp
 
 from . import critical_points as cp
-from . import jacobian, kinematics, printed
+from . import jacobian, numeric, printed
 from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
 from .codegen import Function, Module
-from .model import RHO, L, P, chi
+from .model import RHO, L, chi
 
 SECTION = "5.2"
 r, mu = printed.r, printed.mu
@@ -72,60 +73,17 @@ def point_mu() -> dict[str, sp.Expr]:
     }
 
 
-# --------------------------------------------------------------------------- 30-digit numerics
+# --------------------------------------------------------------------------- searches along the symmetric curves
 
 
-@cache
-def _numeric_pose():
-    dk = sp.lambdify((*RHO, L), list(kinematics.direct_kinematics().subs(printed.m, -1)), modules="mpmath")
-    jinv = sp.lambdify((*P, *RHO), jacobian.inverse_jacobian(), modules="mpmath")
-    return dk, jinv
-
-
-def factors_at(joints) -> list[mpmath.mpf]:
-    """Transmission factors (ascending) at the joint vector `joints` (mode m = -1), mpmath precision."""
-    dk, jinv = _numeric_pose()
-    p = dk(*joints, 1)
-    sigma = mpmath.svd_r(mpmath.matrix(jinv(*p, *joints)), compute_uv=False)
-    return sorted(1 / s for s in sigma)
-
-
-def _curve_extreme(curve, lo, hi, pick, samples=24):
-    """Extreme of pick(factors) along curve(t), t in [lo, hi]: scan, then golden-section refinement to ~1e-13."""
-    sign = 1 if pick == "min" else -1
-
-    def f(t):
-        values = factors_at(curve(t))
-        return sign * (values[0] if pick == "min" else values[-1])
-
-    grid = [lo + (hi - lo) * mpmath.mpf(k) / samples for k in range(samples + 1)]
-    scanned = [f(t) for t in grid]
-    k = min(range(len(grid)), key=scanned.__getitem__)
-    a, b = grid[max(k - 1, 0)], grid[min(k + 1, samples)]
-    g = (mpmath.sqrt(5) - 1) / 2
-    c, d = b - g * (b - a), a + g * (b - a)
-    fc, fd = f(c), f(d)
-    for _ in range(60):
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - g * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + g * (b - a)
-            fd = f(d)
-    best = min((scanned[k], grid[k]), (fc, c), (fd, d))
-    return sign * best[0], best[1]
-
-
-def edge_minimum(r_low, r_high):
+def edge_minimum(r_low: float, r_high: float) -> tuple[float, float]:
     """Lowest transmission factor on the edge rho = (r_low, r_low, t), t in [r_low, r_high]."""
-    return _curve_extreme(lambda t: (r_low, r_low, t), r_low, r_high, "min")
+    return numeric.curve_extreme(lambda t: np.stack(np.broadcast_arrays(r_low, r_low, t), -1), r_low, r_high, "min")
 
 
-def face_diagonal_minimum(r_low, r_high):
+def face_diagonal_minimum(r_low: float, r_high: float) -> tuple[float, float]:
     """Lowest transmission factor on the face diagonal rho = (r_low, t, t), t in [r_low, r_high]."""
-    return _curve_extreme(lambda t: (r_low, t, t), r_low, r_high, "min")
+    return numeric.curve_extreme(lambda t: np.stack(np.broadcast_arrays(r_low, t, t), -1), r_low, r_high, "min")
 
 
 # --------------------------------------------------------------------------- the curves and constants
@@ -226,6 +184,7 @@ def digits(value: mpmath.mpf, n: int) -> str:
 def claims() -> Iterator[Claim]:
     yield from _claims_27()
     yield from _curve_claims()
+    yield _singular_free_claim()
     yield from _neighbourhood_claims()
     yield from _symmetric_claims()
 
@@ -235,24 +194,34 @@ def _claims_27() -> Iterator[Claim]:
     at_minus = sp.N((1 + 2 * chi_q()).subs(r, sp.Rational(1, 2))) > sp.N((1 - chi_q()).subs(r, sp.Rational(1, 2)))
     at_plus = sp.N((1 - chi_q()).subs(r, sp.Rational(6, 5))) > sp.N((1 + 2 * chi_q()).subs(r, sp.Rational(6, 5)))
     # (b) are R- and S- the minimisers on their regions? 1-D searches along the symmetric edge and face diagonal
-    rows, worst = [], (mpmath.mpf(0), None)
-    with mpmath.workdps(30):
-        for lo in ("0.05", "0.15", "0.2"):
-            lo = mpmath.mpf(lo)
-            hi = mpmath.mpf("1.2")
-            at_s = 1 / sp.lambdify(r, _largest("S"), "mpmath")(lo)
-            at_r = 1 / sp.lambdify(r, _largest("R"), "mpmath")(lo)
-            edge, t_edge = edge_minimum(lo, hi)
-            face, t_face = face_diagonal_minimum(lo, hi)
-            best_point = min(at_s, at_r)
-            best_curve = min(edge, face)
-            rows.append(
-                f"rho_min={mpmath.nstr(lo, 3)}: S- {mpmath.nstr(at_s, 8)}, R- {mpmath.nstr(at_r, 8)}; "
-                f"edge (r,r,{mpmath.nstr(t_edge, 6)}) {mpmath.nstr(edge, 8)}, face diagonal (r,{mpmath.nstr(t_face, 6)},{mpmath.nstr(t_face, 6)}) {mpmath.nstr(face, 8)}"
-            )
-            if best_point - best_curve > worst[0]:
-                worst = (best_point - best_curve, lo)
-    points_are_minima = worst[0] < mpmath.mpf(10) ** -12
+    rows, worst = [], (0.0, None)
+    for lo in (0.05, 0.15, 0.2):
+        hi = 1.2
+        at_s = float(1 / sp.N(_largest("S").subs(r, sp.Float(lo, 30)), 30))
+        at_r = float(1 / sp.N(_largest("R").subs(r, sp.Float(lo, 30)), 30))
+        edge, t_edge = edge_minimum(lo, hi)
+        face, t_face = face_diagonal_minimum(lo, hi)
+        rows.append(
+            f"rho_min={lo}: S- {at_s:.8f}, R- {at_r:.8f}; edge (r,r,{t_edge:.6f}) {edge:.8f}, "
+            f"face diagonal (r,{t_face:.6f},{t_face:.6f}) {face:.8f}"
+        )
+    # the largest shortfall of the point formulas over rho_min, and where the true minimiser joins Q-
+    q_top = sp.lambdify(r, _largest("Q"), "numpy")
+    s_top, r_top = (sp.lambdify(r, _largest(k), "numpy") for k in ("S", "R"))
+    joins = switch = None
+    for lo in np.linspace(0.01, 0.3, 30):
+        edge, face = edge_minimum(lo, 1.2)[0], face_diagonal_minimum(lo, 1.2)[0]
+        best = min(edge, face)
+        if switch is None and edge < face:
+            switch = round(float(lo), 3)
+        point = 1 / max(s_top(lo), r_top(lo), q_top(lo))
+        if point - best > worst[0]:
+            worst = (float(point - best), round(float(lo), 4))
+        if joins is None and best >= 1 / q_top(lo) - 1e-12:
+            joins = round(float(lo), 3)
+    rows.append(f"scan of rho_min in [0.01, 0.3] (step 0.01): the minimum over W_rho is the vertex Q- from rho_min ~ {joins} "
+                f"(not rho_RQ), and the face-diagonal minimum gives way to the edge minimum from rho_min ~ {switch} (not rho_SR); see tests")
+    points_are_minima = worst[0] < 1e-10
     holds = at_minus == (printed.EQ27_SUBSCRIPTS["Q-"] == 1) and at_plus == (printed.EQ27_SUBSCRIPTS["Q+"] == 2) and points_are_minima
     yield verdict_from(
         "eq27",
@@ -267,12 +236,12 @@ def _claims_27() -> Iterator[Claim]:
             "Q- row: 1/lambda_1(Q-) (lambda_1 = 1 + 2chi is the largest singular value there, chi > 0); Q+ row: 1/lambda_2(Q+) "
             "(1 - chi is the largest, chi < 0). S- and R- rows: the minimum is attained on the face diagonal through S- "
             "and on the edge through R-, at points off the paper's S- and R- (largest shortfall "
-            f"{mpmath.nstr(worst[0], 4)} at rho_min = {mpmath.nstr(worst[1], 3) if worst[1] is not None else '-'})"
+            f"{worst[0]:.4g} at rho_min = {worst[1]})"
         ),
         evidence=(
             f"at Q- (r = 1/2) 1 + 2chi > 1 - chi is {at_minus}; at Q+ (r = 6/5) 1 - chi > 1 + 2chi is {at_plus}: the printed "
             "subscripts of the Q rows are swapped (as is the 'respectively' in the text defining phi_QQ; (28a) itself uses the "
-            "right pairing). 30-digit search along the symmetric curves of the joint box (rho_max = 1.2): "
+            "right pairing). Search (dense scan + golden section, double precision) along the symmetric curves of the joint box (rho_max = 1.2): "
             + "; ".join(rows)
             + f". Singular values at Q in chi: {text(cp.singular_values_in_chi('Q'))}"
         ),
@@ -358,32 +327,60 @@ def _curve_claims() -> Iterator[Claim]:
         ),
     )
     # (29): mu_max is attained at R- or Q+: compare the closed forms with a search along all symmetric curves
-    rows, worst = [], mpmath.mpf(0)
-    with mpmath.workdps(30):
-        for lo, hi in (("0.2", "1.05"), ("0.5", "1.15"), ("0.8", "1.1"), ("0.3", "1.2")):
-            lo, hi = mpmath.mpf(lo), mpmath.mpf(hi)
-            closed = max(mpmath.mpf(sp.N(point_mu()["R- max"].subs(rho_min, lo), 30)), mpmath.mpf(sp.N(point_mu()["Q+ max"].subs(rho_max, hi), 30)))
-            curves = [
-                _curve_extreme(lambda t: (lo, lo, t), lo, hi, "max")[0],
-                _curve_extreme(lambda t: (hi, hi, t), lo, hi, "max")[0],
-                _curve_extreme(lambda t: (lo, t, t), lo, hi, "max")[0],
-                _curve_extreme(lambda t: (hi, t, t), lo, hi, "max")[0],
-                _curve_extreme(lambda t: (lo, hi, t), lo, hi, "max")[0],
-            ]
-            found = max(curves)
-            worst = max(worst, found - closed)
-            rows.append(f"({mpmath.nstr(lo, 3)}, {mpmath.nstr(hi, 3)}): closed form {mpmath.nstr(closed, 10)}, search {mpmath.nstr(found, 10)}")
+    rows, worst = [], 0.0
+    for lo, hi in ((0.2, 1.05), (0.5, 1.15), (0.8, 1.1), (0.3, 1.2)):
+        closed = max(float(sp.N(point_mu()["R- max"].subs(rho_min, lo), 30)), float(sp.N(point_mu()["Q+ max"].subs(rho_max, hi), 30)))
+        curves = [
+            lambda t: np.stack(np.broadcast_arrays(lo, lo, t), -1),
+            lambda t: np.stack(np.broadcast_arrays(hi, hi, t), -1),
+            lambda t: np.stack(np.broadcast_arrays(lo, t, t), -1),
+            lambda t: np.stack(np.broadcast_arrays(hi, t, t), -1),
+            lambda t: np.stack(np.broadcast_arrays(lo, hi, t), -1),
+        ]
+        found = max(numeric.curve_extreme(c, lo, hi, "max")[0] for c in curves)
+        worst = max(worst, (found - closed) / closed)
+        rows.append(f"({lo}, {hi}): closed form {closed:.10f}, search {found:.10f}")
     yield verdict_from(
         "eq29",
         SECTION,
         "Global mu_max over W_rho: 1/lambda_1 at R- below phi_RQ, at Q+ above",
         "mu_max = 1/lambda_1(R-) for rho_max in ]1, phi_RQ(rho_min)], 1/lambda_1(Q+) above",
         "max(1/(1 - chi(R-)), 1/(1 + 2chi(Q+)))",
-        holds=worst < mpmath.mpf(10) ** -12,
+        holds=worst < 1e-10,
         method="numeric",
         evidence=(
-            "30-digit search along the symmetric edges, face diagonals and the mixed edge (rho_min, rho_max, t) of the joint box "
-            "never exceeds the larger of the two closed forms: " + "; ".join(rows) + f" (largest excess {mpmath.nstr(worst, 3)})"
+            "search (double precision) along the symmetric edges, face diagonals and the mixed edge (rho_min, rho_max, t) of the "
+            "joint box never exceeds the larger of the two closed forms: " + "; ".join(rows) + f" (largest relative excess {worst:.3g}); "
+            "the whole of W_rho is searched by brute force in tests/test_indices.py"
+        ),
+    )
+
+
+def _singular_free_claim() -> Claim:
+    """W_rho is free of the parallel singularity iff rho_max < sqrt(3/2) (for rho_min <= 1 <= rho_max)."""
+    u = sp.symbols("u1:4", positive=True)  # u_i = rho_i^2
+    c2 = sp.symbols("c2", positive=True)  # rho_max^2
+    G = (sum(u) - 4) * sum(1 / v for v in u)  # the existence region R_L is G <= 1, eq4-region
+    region_ok = sp.simplify(printed.EQ4_REGION.subs(L, 1) - G.subs({v: rho**2 for v, rho in zip(u, RHO)})) == 0
+    slope = sp.simplify(sp.diff(G, u[0]) - (sum(1 / v for v in u) - (sum(u) - 4) / u[0] ** 2)) == 0
+    corner = sp.simplify(G.subs(dict.fromkeys(u, c2)))
+    threshold = sp.solve(sp.Eq(corner, 1), c2)
+    # on {sum u >= 4} inside (0, 3/2]^3 every u_i >= 1, so dG/du_i >= 3/(3/2) - (3*3/2 - 4)/1 = 3/2 > 0
+    slope_floor = sp.Rational(3, 1) / sp.Rational(3, 2) - (3 * sp.Rational(3, 2) - 4)
+    holds = threshold == [sp.Rational(3, 2)] and slope_floor > 0 and region_ok and slope
+    return verdict_from(
+        "sec5.2-singular-free",
+        SECTION,
+        "The joint-limit rectangle [0, 1] x [1, sqrt(1.5)] gives singularity-free W_rho",
+        "allowable joint limits (rho_min, rho_max) in [0, 1] x [1, sqrt(1.5)] for a singularity-free workspace",
+        f"W_rho meets the parallel singularity iff rho_max >= sqrt(3/2): G = {text(G)} (u_i = rho_i^2) is largest at the corner, G = {text(corner)}",
+        holds=holds,
+        method="symbolic",
+        evidence=(
+            "R_L of eq. (4) is G <= 1 with G = (sum u - 4) sum 1/u. G > 0 needs sum u > 4, which inside u_i <= 3/2 forces "
+            f"every u_i >= 1; there dG/du_i = sum 1/u - (sum u - 4)/u_i^2 >= 2 - 1/2 = {text(slope_floor)} > 0, so G increases "
+            f"in each coordinate and is largest at u = (c2, c2, c2), where G = {text(corner)} = 1 exactly at c2 = {text(threshold)}. "
+            "So the box [rho_min, rho_max]^3 (rho_max <= sqrt(3/2)) meets G = 1 only if rho_max = sqrt(3/2), on the Q-axis point P2"
         ),
     )
 

@@ -103,6 +103,7 @@ def claims() -> Iterator[Claim]:
         derivation="sympy det of the derived (5), factorised",
     )
     yield from _singularity_claims()
+    yield _bar_singularity_claim()
     yield from _qaxis_claims()
     yield _table1()
 
@@ -134,6 +135,40 @@ def _singularity_claims() -> Iterator[Claim]:
             "where the two assembly modes meet. The denominator (p_x-rho_x)(p_y-rho_y)(p_z-rho_z) is, on (3), "
             "the product of -s_i sqrt(L^2 - p_j^2 - p_k^2): it vanishes (det J = 0) iff a bar is orthogonal to its "
             "axis, where the two inverse-kinematic branches of that leg meet"
+        ),
+    )
+
+
+def _bar_singularity_claim() -> Claim:
+    """Section 3.1: 'the remaining part of the sphere surface corresponds to the parallel bar singularity'."""
+    b, c, d = sp.symbols("b c d", positive=True)
+    det = inverse_jacobian_det().subs(L, 1)
+    ik = kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)
+
+    def on_sphere(point):  # det J^-1 at a point of |p| = 1, the third coordinate eliminated
+        point = sp.Matrix(point)
+        rho = ik.subs(dict(zip(P, point)))
+        value = det.subs(dict(zip(P, point))).subs(dict(zip(RHO, rho)))
+        return sp.simplify(sp.radsimp(value))
+
+    one = on_sphere((-sp.sqrt(1 - c**2 - d**2), c, d))  # exactly one negative coordinate
+    two = on_sphere((-sp.sqrt(1 - c**2 - d**2), -c, d))  # two negative coordinates
+    holds_two = sp.simplify(two) == 0
+    return verdict_from(
+        "sec3.1-bar-singularity",
+        SECTION,
+        "The sphere |p| = L outside the first octant is the parallel 'bar' singularity",
+        "the remaining part of the sphere surface corresponds to the parallel bar singularity",
+        f"det J^-1 on the sphere: {text(one)} with one negative coordinate, {text(two)} with two",
+        holds=holds_two and sp.simplify(one) == 0,
+        holds_on="the parts of the sphere with at least two negative coordinates (two joints at rho = 0, their bars coincide)"
+        if holds_two
+        else None,
+        method="symbolic",
+        evidence=(
+            "on |p| = L the branch s = +1 gives rho_i = p_i + |p_i|, so rho_i = 0 where p_i < 0; (6) there, with the "
+            f"remaining coordinate eliminated by the sphere: one negative coordinate gives det J^-1 = {text(one)} (regular), "
+            f"two give {text(two)}"
         ),
     )
 

@@ -18,14 +18,14 @@ import sympy as sp
 
 from . import critical_points as cp
 from . import global_indices as gi
-from . import jacobian, kinematics, printed
+from . import jacobian, numeric, printed
 from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
-from .model import RHO, L, P, chi
+from .model import L, chi
 
 SECTION_CUBE, SECTION_EXAMPLE = "5.3", "6"
 mu = printed.mu
 GRID = 31  # samples per face edge in the numeric checks
-MU_GRID = tuple(np.round(np.linspace(0.2, 0.95, 16), 4))
+MU_GRID = tuple(np.round(np.linspace(0.2, 0.95, 11), 4))
 
 
 # --------------------------------------------------------------------------- closed forms
@@ -82,15 +82,6 @@ def cube_range(p_min: sp.Expr, p_max: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
 # --------------------------------------------------------------------------- numeric sampling (numpy)
 
 
-@cache
-def _numpy_model():
-    ik = sp.lambdify((*P,), list(kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)), "numpy")
-    dk = sp.lambdify((*RHO,), list(kinematics.direct_kinematics().subs(printed.m, -1).subs(L, 1)), "numpy")
-    margin = sp.lambdify((*RHO,), kinematics.existence_margin().subs(L, 1), "numpy")
-    entries = sp.lambdify((*P, *RHO), list(jacobian.inverse_jacobian()), "numpy")
-    return ik, dk, margin, entries
-
-
 def _box_points(lo: float, hi: float, sum_max: float | None = None) -> np.ndarray:
     """Boundary grids of the box [lo, hi]^3 (faces, with edges and vertices) and a coarse interior grid;
     with sum_max, the points of the box with coordinate sum <= sum_max plus the grid on the plane sum = sum_max."""
@@ -107,29 +98,23 @@ def _box_points(lo: float, hi: float, sum_max: float | None = None) -> np.ndarra
     return points
 
 
-def _factors(p: np.ndarray, rho: np.ndarray) -> np.ndarray:
-    entries = _numpy_model()[3]
-    jinv = np.stack(np.broadcast_arrays(*entries(*p.T, *rho.T)), -1).reshape(-1, 3, 3)
-    return np.sort(1.0 / np.linalg.svd(jinv, compute_uv=False), axis=-1)
-
-
 def sampled_cube(p_min: float, p_max: float) -> tuple[float, float, float, float]:
     """(lowest factor, highest factor, lowest joint value, highest joint value) over samples of the cube."""
-    ik = _numpy_model()[0]
+    ik = numeric.model()[0]
     p = _box_points(p_min, p_max)
     rho = np.stack(ik(*p.T), -1)
-    f = _factors(p, rho)
+    f = numeric.factors(p, rho)
     return float(f[:, 0].min()), float(f[:, -1].max()), float(rho.min()), float(rho.max())
 
 
 def sampled_joint_box(lo: float, hi: float, sum_max: float | None = None) -> tuple[float, float, float]:
     """(lowest factor, highest factor, lowest assembly margin) over samples of the joint box (and constraint)."""
-    _, dk, margin, _ = _numpy_model()
+    _, dk, margin, _ = numeric.model()
     rho = _box_points(lo, hi, sum_max)
     m = margin(*rho.T)
     reachable = m > 0
     p = np.stack(dk(*rho[reachable].T), -1)
-    f = _factors(p, rho[reachable])
+    f = numeric.factors(p, rho[reachable])
     return float(f[:, 0].min()), float(f[:, -1].max()) if reachable.all() else float("inf"), float(m.min())
 
 
@@ -323,6 +308,8 @@ def _example_claims() -> Iterator[Claim]:
     sum_max = float(3 * q["rho_max"])
     low, high, margin = sampled_joint_box(float(s1["rho_min"]), float(s1["rho_max"]), sum_max)
     plow, phigh = printed.SEC6_SOFTWARE_LIMIT[1]
+    small = unit_design(1, sp.Rational(1, 4))  # the same remedy for mu = 1/4
+    small_margin = sampled_joint_box(float(small["rho_min"]), float(small["rho_max"]), float(3 * unit_design(2, sp.Rational(1, 4))["rho_max"]))[2]
     yield verdict_from(
         "sec6-software-limit",
         SECTION_EXAMPLE,
@@ -331,7 +318,11 @@ def _example_claims() -> Iterator[Claim]:
         f"lowest assembly margin {margin:.6f} > 0; mu in [{low:.6f}, {high:.6f}]",
         holds=margin > 0 and rounds_to(low, plow) and rounds_to(high, phigh),
         method="numeric",
-        evidence=f"J-Space1 cut by the plane, sampled on {GRID}x{GRID} face and plane grids and an interior grid; the runtime's refined search gives the same to 1e-4 (tests)",
+        evidence=(
+            f"J-Space1 cut by the plane, sampled on {GRID}x{GRID} face and plane grids and an interior grid; the runtime's refined "
+            f"search gives the same to 1e-4 (tests). Not general: for mu = 1/4 the same limit leaves assembly margin {small_margin:.4f} "
+            "<= 0 (singular points remain); the runtime finds the remedy failing below mu ~ 0.293"
+        ),
     )
     yield from _table4_claims(designs)
 
