@@ -61,14 +61,14 @@ def register_backbone(sub: Any) -> None:
     p.set_defaults(run=cmd_verify)
 
     p = sub.add_parser("ik", help="inverse kinematics, eq. (3)")
-    p.add_argument("point", nargs=3, type=number, metavar=("PX", "PY", "PZ"))
+    p.add_argument("point", nargs=3, type=number, metavar="P", help="tool point: px py pz")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
-    p.add_argument("--branch", nargs=3, type=sign, default=[1, 1, 1], metavar=("SX", "SY", "SZ"), help="configuration indices, + or - (default + + +)")
+    p.add_argument("--branch", nargs=3, type=sign, default=[1, 1, 1], metavar="S", help="configuration indices, + or - (default + + +)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=cmd_ik)
 
     p = sub.add_parser("dk", help="direct kinematics, eq. (4)")
-    p.add_argument("rho", nargs=3, type=number, metavar=("RX", "RY", "RZ"))
+    p.add_argument("rho", nargs=3, type=number, metavar="RHO", help="joint values: rho_x rho_y rho_z")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--mode", type=sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
     p.add_argument("--json", action="store_true")

@@ -26,6 +26,7 @@ from .validate import in_interval, positive
 STRATEGIES = (1, 2, 3)
 BISECTION_STEPS = 40
 SPEC_TOLERANCE = 1e-9
+MAX_CUBE = 1e150
 
 
 @dataclass(frozen=True)
@@ -228,6 +229,8 @@ def design(cube: Any, *, strategy: Any = None, **spec: Any) -> Design:
     `strategy` is 1, 2 or 3 (default: all three).
     """
     c = positive("cube", cube)
+    if c > MAX_CUBE:
+        raise InputError(f"cube must be at most {MAX_CUBE:g} (the scaled lengths would overflow), got {c:g}")
     if strategy is not None and strategy not in STRATEGIES:
         raise InputError(f"strategy must be 1, 2 or 3, got {strategy!r}")
     chosen = STRATEGIES if strategy is None else (strategy,)

@@ -36,6 +36,9 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     L = positive("L", L)
     if len(branch) != 3 or any(s not in (1, -1) for s in branch):
         raise InputError(f"branch must be three signs +1/-1, got {branch!r}")
+    far = np.abs(p) > L  # outside every cylinder; also keeps the squares below from overflowing
+    if np.any(far):
+        raise OutsideWorkspaceError(f"p = {_first(np.any(far, axis=-1), p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics")
     radicand = L**2 - (np.sum(p**2, axis=-1, keepdims=True) - p**2)
     if np.any(radicand < -SINGULAR_TOLERANCE * L**2):
         raise OutsideWorkspaceError(
@@ -63,6 +66,8 @@ def direct_kinematics(rho: Any, L: float = 1.0, mode: int = -1) -> Array:
         raise InputError(f"mode must be +1 or -1, got {mode!r}")
     if np.any(rho <= 0):
         raise InputError(f"rho must be positive (eq. 2), got {_first(np.any(rho <= 0, axis=-1), rho)}")
+    if np.any(rho > 2 * L):
+        raise InputError(f"rho must be at most 2L = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
     margin = _gen.direct_kinematics_margin(rho[..., 0], rho[..., 1], rho[..., 2], L)
     if np.any(margin < -SINGULAR_TOLERANCE):
         raise OutsideWorkspaceError(
