@@ -16,11 +16,11 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import critical_points, dexterity, global_indices, jacobian, kinematics, strategies
+from . import certified, critical_points, dexterity, global_indices, jacobian, kinematics, strategies
 from .claims import ids_unique
 from .codegen import header, render_module
 
-SECTIONS = (kinematics, jacobian, dexterity, critical_points, global_indices, strategies)  # paper order: claims(), and module() if it generates code
+SECTIONS = (kinematics, jacobian, dexterity, critical_points, global_indices, strategies, certified)  # paper order: claims(), and module() if it generates code
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = ROOT / "generated"
 

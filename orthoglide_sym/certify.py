@@ -36,7 +36,7 @@ PREC = 256  # bits for the constants (77 digits)
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
 NEWTON_RADIUS = "1e-6"  # uniqueness is proved in [c - 1e-6, c + 1e-6] around the stored value c
 WIDTH_GOAL = Fraction(1, 10**45)
-DECIMALS = 60  # decimals of the outward-rounded bounds
+DECIMALS = 70  # decimals of the outward-rounded bounds
 KINDS = ("prop1", "corollary")
 
 

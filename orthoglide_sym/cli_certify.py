@@ -1,0 +1,75 @@
+"""`orthoglide certify` (issue 8): rigorous enclosures of the constants, Proposition 1 and the Corollary."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from . import certify
+from .errors import InputError
+
+WHAT = ("constants", "prop1", "corollary", "all")
+# the settings of the recorded certificates (derivations/certificates.json) and the default run
+DEPTH = {"prop1": certify.MAX_DEPTH, "corollary": certify.MAX_DEPTH - 2}
+
+
+def _bar(label: str, quiet: bool) -> Any:
+    """A progress callback drawing a bar on stderr when it is a terminal (None otherwise or with --quiet)."""
+    if quiet or not sys.stderr.isatty():
+        return None
+
+    def draw(fraction: float, boxes: int) -> None:
+        filled = int(30 * fraction)
+        end = "\n" if fraction >= 1 else ""
+        print(f"\r{label:10s} [{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}%  {boxes} boxes", end=end, file=sys.stderr, flush=True)
+
+    return draw
+
+
+def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.BoxReport]]:
+    """The deterministic certificate content for `what`, and the box reports (with their timings)."""
+    out: dict[str, Any] = {}
+    reports = []
+    if what in ("constants", "all"):
+        out["constants"] = {
+            name: {**e.as_dict(), "width": f"{float(e.width):.3e}", "method": e.method} for name, e in certify.enclose_constants().items()
+        }
+    for kind in certify.KINDS:
+        if what in (kind, "all"):
+            report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=_bar(kind, quiet))
+            reports.append(report)
+            out[kind] = report.as_dict()
+    return out, reports
+
+
+def cmd_certify(args: argparse.Namespace) -> None:
+    if args.record is not None and args.what != "all":
+        raise InputError("--record writes the whole certificate: use it with --what all")
+    data, reports = record(args.what, args.quiet)
+    if args.record is not None:
+        Path(args.record).write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8", newline="\n")
+    if args.json:
+        if args.what == "constants":
+            print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))
+        else:
+            for report in reports:
+                data[report.kind]["seconds"] = round(report.seconds, 3)
+            print(json.dumps(data, indent=2))
+        return
+    lines = []
+    for name, e in data.get("constants", {}).items():
+        lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
+    lines += [r.summary() for r in reports]
+    print("\n".join(lines))
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary")
+    p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
+    p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
+    p.set_defaults(run=cmd_certify)

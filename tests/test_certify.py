@@ -1,0 +1,71 @@
+"""Proofs by enclosure (issue 8): the balls contain the constants, a wrong claim is not certified."""
+
+import json
+import subprocess
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+import mpmath
+import pytest
+
+from orthoglide_sym import certify, cli_certify
+from orthoglide_sym.cli import main
+from orthoglide_sym.constants import value
+
+ROOT = Path(__file__).resolve().parent.parent
+STORED = json.loads((ROOT / "derivations" / "certificates.json").read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="module")
+def enclosures():
+    return certify.enclose_constants()
+
+
+def test_enclosures_contain_the_mpmath_constants(enclosures):
+    """The stored constants are 60-significant-digit roundings: inside the ball widened by |v| 1e-59 (>= half a unit)."""
+    with mpmath.workdps(80):
+        for name, e in enclosures.items():
+            v = value(name)
+            slack = abs(v) * mpmath.mpf(10) ** -59
+            assert mpmath.mpf(e.lower) - slack <= v <= mpmath.mpf(e.upper) + slack, name
+
+
+def test_enclosures_narrower_than_1e_40(enclosures):
+    assert all(e.width < Fraction(1, 10**40) for e in enclosures.values())
+
+
+def test_constant_certificates_reproduce_the_record(enclosures):
+    assert {k: {"lower": e.lower, "upper": e.upper} for k, e in enclosures.items()} == {
+        k: {"lower": v["lower"], "upper": v["upper"]} for k, v in STORED["constants"].items()
+    }
+
+
+def test_recorded_settings_are_the_defaults():
+    for kind in certify.KINDS:
+        assert STORED[kind]["max_depth"] == cli_certify.DEPTH[kind]
+        assert STORED[kind]["mu_range"] == [str(v) for v in certify.MU_RANGE]
+
+
+def test_prop1_sub_range_certified_away_from_vertices_coarse():
+    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=8, cells=1)
+    assert report.certified > 0 and not report.refuted
+
+
+def test_wrong_bound_is_refuted_not_certified():
+    """[1.01 mu, 1/(1.01 mu)] fails at Q+ (factor mu there): the box holding Q+ is refuted."""
+    report = certify.certify_transmission("prop1", (Fraction(1, 2), Fraction(6, 10)), factor=Fraction(101, 100), max_depth=4, cells=1)
+    assert not report.holds and report.refuted
+
+
+def test_cli_constants_json_shape(capsys):
+    assert main(["certify", "--what", "constants", "--json", "--quiet"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data) == set(STORED["constants"])
+    assert all(set(v) == {"lower", "upper"} and Fraction(v["lower"]) < Fraction(v["upper"]) for v in data.values())
+
+
+@pytest.mark.parametrize("argv", [["certify", "--what", "nothing"], ["certify", "--what", "prop1", "--record", "x.json"]])
+def test_cli_certify_errors_one_line_exit_2(argv):
+    run = subprocess.run([sys.executable, "-m", "orthoglide_sym", *argv], capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 2 and run.stderr.count("\n") == 1 and run.stderr.startswith("orthoglide: error:")
