@@ -8,8 +8,8 @@ checked some other way). The record is written to generated/claims.json.
 from __future__ import annotations
 
 import random
+from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass
-from typing import Iterable, Mapping
 
 import mpmath
 import sympy as sp

@@ -78,12 +78,12 @@ def point_mu() -> dict[str, sp.Expr]:
 
 def edge_minimum(r_low: float, r_high: float) -> tuple[float, float]:
     """Lowest transmission factor on the edge rho = (r_low, r_low, t), t in [r_low, r_high]."""
-    return numeric.curve_extreme(lambda t: np.stack(np.broadcast_arrays(r_low, r_low, t), -1), r_low, r_high, "min")
+    return numeric.curve_extreme("edge-", r_low, r_high, "min")
 
 
 def face_diagonal_minimum(r_low: float, r_high: float) -> tuple[float, float]:
     """Lowest transmission factor on the face diagonal rho = (r_low, t, t), t in [r_low, r_high]."""
-    return numeric.curve_extreme(lambda t: np.stack(np.broadcast_arrays(r_low, t, t), -1), r_low, r_high, "min")
+    return numeric.curve_extreme("face-", r_low, r_high, "min")
 
 
 # --------------------------------------------------------------------------- the curves and constants
@@ -330,14 +330,7 @@ def _curve_claims() -> Iterator[Claim]:
     rows, worst = [], 0.0
     for lo, hi in ((0.2, 1.05), (0.5, 1.15), (0.8, 1.1), (0.3, 1.2)):
         closed = max(float(sp.N(point_mu()["R- max"].subs(rho_min, lo), 30)), float(sp.N(point_mu()["Q+ max"].subs(rho_max, hi), 30)))
-        curves = [
-            lambda t: np.stack(np.broadcast_arrays(lo, lo, t), -1),
-            lambda t: np.stack(np.broadcast_arrays(hi, hi, t), -1),
-            lambda t: np.stack(np.broadcast_arrays(lo, t, t), -1),
-            lambda t: np.stack(np.broadcast_arrays(hi, t, t), -1),
-            lambda t: np.stack(np.broadcast_arrays(lo, hi, t), -1),
-        ]
-        found = max(numeric.curve_extreme(c, lo, hi, "max")[0] for c in curves)
+        found = max(numeric.curve_extreme(name, lo, hi, "max")[0] for name in numeric.CURVES)
         worst = max(worst, (found - closed) / closed)
         rows.append(f"({lo}, {hi}): closed form {closed:.10f}, search {found:.10f}")
     yield verdict_from(

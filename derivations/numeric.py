@@ -5,8 +5,8 @@ Lambdified from the derived expressions (never from the runtime or the printed f
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import cache
-from typing import Callable
 
 import numpy as np
 import sympy as sp
@@ -37,11 +37,25 @@ def factors_at_joints(rho: np.ndarray) -> np.ndarray:
     return factors(p, rho)
 
 
-def curve_extreme(curve: Callable[[np.ndarray], np.ndarray], lo: float, hi: float, pick: str, samples: int = 129) -> tuple[float, float]:
-    """Extreme of the smallest (pick='min') or largest (pick='max') factor along joint vectors curve(t), t in [lo, hi].
+# the symmetric curves of the joint box [lo, hi]^3, as joint vectors of the parameter t in [lo, hi]
+CURVES: dict[str, Callable[[float, float, np.ndarray], tuple]] = {
+    "edge-": lambda lo, hi, t: (lo, lo, t),
+    "edge+": lambda lo, hi, t: (hi, hi, t),
+    "face-": lambda lo, hi, t: (lo, t, t),
+    "face+": lambda lo, hi, t: (hi, t, t),
+    "edge-mixed": lambda lo, hi, t: (lo, hi, t),
+}
 
-    Dense scan, then golden-section refinement of the best bracket to ~1e-13.
+
+def curve_extreme(name: str, lo: float, hi: float, pick: str, samples: int = 129) -> tuple[float, float]:
+    """Extreme of the smallest (pick='min') or largest (pick='max') factor along the curve `name` of the joint box.
+
+    Dense scan, then golden-section refinement of the best bracket to ~1e-13. Returns (value, t).
     """
+
+    def curve(t: np.ndarray) -> np.ndarray:
+        return np.stack(np.broadcast_arrays(*CURVES[name](lo, hi, t)), -1)
+
     column = 0 if pick == "min" else -1
     sign = 1.0 if pick == "min" else -1.0
 

@@ -327,6 +327,10 @@ def _example_claims() -> Iterator[Claim]:
     yield from _table4_claims(designs)
 
 
+def _bound(value: sp.Expr) -> str:
+    return "inf" if value == sp.oo else f"{float(sp.N(value)):.4f}"
+
+
 def _scale(design: dict[str, sp.Expr]) -> sp.Expr:
     """eta = c / delta_p for c = 1: the link length that makes the unit design's cube edge equal to c."""
     return 1 / (design["p_max"] - design["p_min"])
@@ -411,7 +415,8 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         method="symbolic",
         evidence="ratio of the closed-form link lengths",
     )
-    ranges = {k: (joint_space_range(d["rho_min"], d["rho_max"]) if k != 1 else (joint_space_range(designs[2]["rho_min"], designs[2]["rho_max"])[0], sp.oo)) for k, d in designs.items()}
+    q_axis_low = joint_space_range(designs[2]["rho_min"], designs[2]["rho_max"])[0]  # strategy 1 keeps rho_min of Q-
+    ranges = {k: (q_axis_low, sp.oo) if k == 1 else joint_space_range(d["rho_min"], d["rho_max"]) for k, d in designs.items()}
     ordered = sorted(designs, key=lambda k: float(etas[k]))
     nested = all(
         sp.N(ranges[a][0]) <= sp.N(ranges[b][0]) and (ranges[a][1] == sp.oo or sp.N(ranges[a][1]) >= sp.N(ranges[b][1]))
@@ -422,7 +427,7 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         SECTION_EXAMPLE,
         "The transmission range outside the cube shrinks monotonically as the link length grows",
         "the range is decreased monotonously while the manipulator link length is increased",
-        "; ".join(f"#{k}: L = {float(etas[k]):.4f}, mu(W_rho) = [{float(sp.N(ranges[k][0])):.4f}, {'inf' if ranges[k][1] == sp.oo else f'{float(sp.N(ranges[k][1])):.4f}'}]" for k in ordered),
+        "; ".join(f"#{k}: L = {float(etas[k]):.4f}, mu(W_rho) = [{_bound(ranges[k][0])}, {_bound(ranges[k][1])}]" for k in ordered),
         holds=nested,
         method="symbolic",
         evidence="the three designs of Table 4 ordered by L; each W_rho range is contained in the previous one",
@@ -441,7 +446,12 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         "all obtained solutions are Pareto-optimal with respect to (L, mu_min, mu_max), L -> min, mu_min, mu_max -> 1",
         "; ".join(f"#{k}: {v}" for k, v in points.items()),
         holds=False,
-        holds_on="the three designs do not dominate one another (mu over W_rho); optimality against every other choice of joint limits is neither proved in the paper nor checked here" if undominated else None,
+        holds_on=(
+            "the three designs do not dominate one another (mu over W_rho); optimality against every other choice of "
+            "joint limits is neither proved in the paper nor checked here"
+        )
+        if undominated
+        else None,
         method="numeric",
         evidence=f"pairwise dominance among (L, mu_min(W_rho), mu_max(W_rho)) of the three designs: none dominated = {undominated}",
     )

@@ -25,9 +25,10 @@ runtime imports without it.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any, Callable
+from typing import Any
 
 from .errors import InputError, OrthoglideError
 from .generated import global_indices as _gi
@@ -284,7 +285,11 @@ def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
 def _minors(b: list[list[Any]]) -> tuple[Any, Any, Any]:
     """Leading principal minors of the symmetric 3x3 b."""
     d2 = b[0][0] * b[1][1] - b[0][1] * b[0][1]
-    d3 = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[1][2]) - b[0][1] * (b[0][1] * b[2][2] - b[1][2] * b[0][2]) + b[0][2] * (b[0][1] * b[1][2] - b[1][1] * b[0][2])
+    d3 = (
+        b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[1][2])
+        - b[0][1] * (b[0][1] * b[2][2] - b[1][2] * b[0][2])
+        + b[0][2] * (b[0][1] * b[1][2] - b[1][1] * b[0][2])
+    )
     return b[0][0], d2, d3
 
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any, NoReturn, Sequence
+from collections.abc import Iterable
+from typing import Any, NoReturn
 
 from .errors import OrthoglideError
 from .validate import real
@@ -31,7 +32,7 @@ def emit(args: argparse.Namespace, data: dict[str, Any], text: str) -> None:
     print(json.dumps(data, indent=2) if args.json else text)
 
 
-def fmt(values: Sequence[float]) -> str:
+def fmt(values: Iterable[float]) -> str:
     return "(" + ", ".join(f"{v:.10g}" for v in values) + ")"
 
 

@@ -12,8 +12,9 @@ found. Unit link length; the indices are dimensionless.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,10 +22,11 @@ from numpy.typing import NDArray
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
 
-Array = NDArray[np.float64]
+Array = NDArray[np.floating[Any]]
+Point = tuple[float, float, float]
 Index = Callable[[Array, Array], tuple[Array, Array]]  # (coordinates, J^-1) -> (part to minimise, part to maximise)
 
-CURVES: dict[str, Callable[[Array, Array, Array], tuple[Array, Array, Array]]] = {
+CURVES: dict[str, Callable[[Any, Any, Any], tuple[Any, Any, Any]]] = {
     "edge-": lambda lo, hi, t: (lo, lo, t),
     "edge+": lambda lo, hi, t: (hi, hi, t),
     "face-": lambda lo, hi, t: (lo, t, t),
@@ -103,7 +105,7 @@ class Box:
 @dataclass(frozen=True)
 class Extreme:
     value: float
-    where: tuple[float, float, float]  # coordinates of the box (joint or Cartesian, unit L)
+    where: Point  # coordinates of the box (joint or Cartesian, unit L)
     kind: str  # Q-, Q+, R-, R+, S-, S+, vertex, edge-mixed, face
 
 
@@ -135,10 +137,13 @@ def _golden(f: Callable[[Array], Array], build: Callable[[Array], Array], a: Arr
 
 
 def _curves(box: Box, f: Callable[[Array], Array]) -> tuple[float, tuple[float, float, float], str]:
-    best = (np.inf, (np.nan,) * 3, "")
+    best: tuple[float, Point, str] = (np.inf, (np.nan, np.nan, np.nan), "")
     lo, hi = np.float64(box.lo), np.float64(box.hi)
     for name, curve in CURVES.items():
-        build = lambda t, curve=curve: np.stack(np.broadcast_arrays(*curve(lo, hi, t)), axis=-1)
+
+        def build(t: Array, curve: Callable[[Any, Any, Any], tuple[Any, Any, Any]] = curve) -> Array:
+            return np.stack(np.broadcast_arrays(*curve(lo, hi, t)), axis=-1)
+
         grid = np.linspace(lo, hi, SAMPLES)
         scanned = f(build(grid))
         k = int(np.argmin(scanned))
@@ -146,8 +151,12 @@ def _curves(box: Box, f: Callable[[Array], Array]) -> tuple[float, tuple[float, 
         if scanned[k] <= value:
             value, t = scanned[k], grid[k]
         if value < best[0]:
-            best = (float(value), tuple(float(v) for v in build(np.array(t))), _kind(name, float(t), box))
+            best = (float(value), _point(build(np.array(t))), _kind(name, float(t), box))
     return best
+
+
+def _point(x: Array) -> Point:
+    return (float(x[0]), float(x[1]), float(x[2]))
 
 
 def _kind(curve: str, t: float, box: Box) -> str:
@@ -220,5 +229,5 @@ def extreme(box: Box, index: str, pick: str) -> Extreme:
     if values[k] < value - 1e-12 * max(1.0, abs(value)):
         face_value, x = _compass(box, f, points[k], float(values[k]))
         if face_value < value - 1e-12 * max(1.0, abs(value)):
-            value, where, kind = face_value, tuple(float(v) for v in x), "face"
+            value, where, kind = face_value, _point(x), "face"
     return Extreme(sign * value, where, kind)

@@ -21,7 +21,7 @@ def _pose(p: Any, L: float) -> tuple[Array, Array]:
 def inverse_jacobian(p: Any, L: float = 1.0) -> Array:
     """J^-1 (..., 3, 3) at tool points p (..., 3) on the branch s = (+1, +1, +1), eq. (5)."""
     p, rho = _pose(p, positive("L", L))
-    return _gen.inverse_jacobian(*np.moveaxis(p, -1, 0), *np.moveaxis(rho, -1, 0))
+    return np.asarray(_gen.inverse_jacobian(*np.moveaxis(p, -1, 0), *np.moveaxis(rho, -1, 0)), dtype=float)
 
 
 def jacobian(p: Any, L: float = 1.0) -> Array:
@@ -31,7 +31,7 @@ def jacobian(p: Any, L: float = 1.0) -> Array:
     det = _gen.inverse_jacobian_det(*args)
     if np.any(np.abs(det) <= SINGULAR_TOLERANCE):
         raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: J does not exist there")
-    return _gen.jacobian(*args)
+    return np.asarray(_gen.jacobian(*args), dtype=float)
 
 
 def transmission_factors(p: Any, L: float = 1.0) -> Array:

@@ -17,7 +17,7 @@ from .validate import positive, vectors
 SINGULAR_TOLERANCE = 1e-12
 """Relative size below which a radicand or discriminant counts as zero (a singular pose)."""
 
-Array = NDArray[np.float64]
+Array = NDArray[np.floating[Any]]
 
 
 def _first(mask: NDArray[np.bool_], values: Array) -> str:

@@ -42,7 +42,6 @@ import itertools
 from dataclasses import dataclass
 
 import numpy as np
-
 from orthoglide_sym.generated import jacobian as gj
 from orthoglide_sym.generated import kinematics as gk
 

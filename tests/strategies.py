@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import assume
 from hypothesis import strategies as st
-
 from orthoglide_sym.generated import jacobian as gj
 from orthoglide_sym.generated import kinematics as gk
 

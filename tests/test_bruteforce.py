@@ -9,7 +9,6 @@ import itertools
 
 import numpy as np
 import pytest
-
 from orthoglide_sym.generated import jacobian as gj
 from orthoglide_sym.generated import kinematics as gk
 

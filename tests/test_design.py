@@ -3,7 +3,6 @@ Corollary as properties, checked by brute force (tests/bruteforce.py), not by th
 
 import json
 
-import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st

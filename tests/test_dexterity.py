@@ -10,12 +10,12 @@ import numpy as np
 import sympy as sp
 from hypothesis import example, given, target
 from hypothesis import strategies as st
-
-from derivations import printed
-from orthoglide_sym import claims
 from orthoglide_sym.generated import dexterity as gd
 from orthoglide_sym.generated import jacobian as gj
 from orthoglide_sym.generated import kinematics as gk
+
+from derivations import printed
+from orthoglide_sym import claims
 
 from .strategies import link_lengths, workspace_points
 

@@ -104,7 +104,13 @@ def test_critical_points_named_as_in_the_paper():
 
 @pytest.mark.parametrize(
     "lo, hi, words",
-    [(0, 1.1, "rho_min must be positive"), (0.5, 0.4, "smaller than rho_max"), (0.5, 2.5, "at most 2L"), (1.1, 1.2, "contain the isotropic"), (float("nan"), 1.1, "finite")],
+    [
+        (0, 1.1, "rho_min must be positive"),
+        (0.5, 0.4, "smaller than rho_max"),
+        (0.5, 2.5, "at most 2L"),
+        (1.1, 1.2, "contain the isotropic"),
+        (float("nan"), 1.1, "finite"),
+    ],
 )
 def test_meaningless_limits_are_refused(lo, hi, words):
     with pytest.raises(InputError, match=words):

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 from hypothesis import given
+from orthoglide_sym.generated import jacobian as gj
 
 from orthoglide_sym import jacobian, kinematics
 from orthoglide_sym.errors import SingularPoseError
-from orthoglide_sym.generated import jacobian as gj
 
 from .strategies import workspace_points
 

@@ -6,13 +6,14 @@ import pytest
 import sympy as sp
 from hypothesis import assume, given
 from hypothesis import strategies as st
-
-from derivations import kinematics as dkin
-from derivations.model import L as L_, px, py, pz, rx, ry, rz
-from orthoglide_sym import kinematics
-from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
 from orthoglide_sym.generated import jacobian as gj
 from orthoglide_sym.generated import kinematics as gk
+
+from derivations import kinematics as dkin
+from derivations.model import L as L_
+from derivations.model import px, py, pz, rx, ry, rz
+from orthoglide_sym import kinematics
+from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
 
 from .strategies import branch_points, workspace_points
 
