@@ -158,6 +158,15 @@ EQ38 = {"Q+": (3 - mu) / sp.sqrt(2 * mu**2 - 4 * mu + 6), "Q-": (
 EQ39 = "rho in [rho(Q-), p(Q+) + 1] with rho(Q-) = p_min + sqrt(1 - 2 p_min^2)"
 STRATEGY1_THRESHOLD = 1 - sp.sqrt(sp.sqrt(sp.Rational(3, 2)) - 1)  # singularities in W_rho for mu <= this (~0.53)
 STRATEGY2_THRESHOLD = "0.54"  # strategy 2: W_rho out of specification for mu < 0.54
+# Table 3: (rho_min, rho_max, p_min, p_max) of each strategy in the vertices Q+, Q- of its step (i),
+# and the remark's threshold on mu (strategy 3's remark has none)
+rho_Qp, rho_Qm, p_Qp, p_Qm = sp.symbols("rho_Q+ rho_Q- p_Q+ p_Q-", real=True)
+TABLE3 = {
+    1: ((rho_Qm, 1 + p_Qp, p_Qm, p_Qp), "mu <= 0.53: singularities outside the cube"),
+    2: ((rho_Qm, rho_Qp, p_Qm, rho_Qp - 1), "mu < 0.54: out of specification outside the cube"),
+    3: ((rho_Qm, rho_Qp, p_Qm, rho_Qp - 1), None),
+}
+TABLE3_THRESHOLDS = {1: "0.53", 2: "0.54"}
 SEC6_MU = sp.Rational(1, 2)  # the numeric example: c = 1, 0.5 <= mu <= 2.0
 SEC6 = {  # name: (interval, width, mu range) as printed; None where not printed
     "J-Space0": (("0.4082", "1.1785"), "0.7703", ("0.50", "2.16")),

@@ -139,6 +139,7 @@ def sampled_joint_box(lo: float, hi: float, sum_max: float | None = None) -> tup
 def claims() -> Iterator[Claim]:
     yield from _cube_claims()
     yield from _proposition_claims()
+    yield _table3_claim()
     yield from _example_claims()
 
 
@@ -275,6 +276,71 @@ def _proposition_claims() -> Iterator[Claim]:
         holds=okc,
         method=method,
         evidence=f"{sampling}: " + "; ".join(rowsc),
+    )
+
+
+def _step_one_vertices(strategy: int) -> dict[sp.Expr, sp.Expr]:
+    """Table 3, step (i): the vertices Q+, Q- of each strategy as closed forms in mu.
+
+    Strategies 1 and 2 take them from the Q-axis technique (16); strategy 3 from the bounds (38)
+    over the whole W_rho, whose Q- is the larger of the Q- and R- bounds.
+    """
+    if strategy in (1, 2):
+        q = qaxis()
+        return {printed.rho_Qp: q["rho_Q+"], printed.rho_Qm: q["rho_Q-"], printed.p_Qp: q["p_Q+"], printed.p_Qm: q["p_Q-"]}
+    lim = gi.symmetric_limits()
+    vertex = cp.coordinate_of_limit("Q")
+    rho_minus = sp.Max(lim["Q-"], lim["R-"])
+    return {printed.rho_Qp: lim["Q+"], printed.rho_Qm: rho_minus, printed.p_Qp: vertex.subs(cp.r, lim["Q+"]), printed.p_Qm: vertex.subs(cp.r, rho_minus)}
+
+
+def _table3_row(strategy: int) -> list[sp.Expr]:
+    """(rho_min, rho_max, p_min, p_max) of a strategy from the geometry, not from Table 3.
+
+    Strategy 1 keeps the cube with vertices Q+, Q- and takes the joint range it spans by (3):
+    its smallest value at the vertex Q- and its largest at the face point (p(Q+), 0, 0) (eq. 39).
+    Strategies 2 and 3 keep the joint limits of Q+, Q- and the largest cube inside them (Proposition 2):
+    its upper vertex has the coordinate of the face point S+ at rho_max, by (1).
+    """
+    v = _step_one_vertices(strategy)
+    ik_x = kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)[0]
+
+    def at(point: tuple[sp.Expr, ...]) -> sp.Expr:
+        return ik_x.subs(dict(zip(P, point)))
+
+    p_minus, p_plus = v[printed.p_Qm], v[printed.p_Qp]
+    if strategy == 1:
+        return [at((p_minus, p_minus, p_minus)), at((p_plus, 0, 0)), p_minus, p_plus]
+    return [v[printed.rho_Qm], v[printed.rho_Qp], p_minus, cp.coordinate_of_limit("S").subs(cp.r, v[printed.rho_Qp])]
+
+
+def _table3_claim() -> Claim:
+    paper = sp.Matrix([list(printed.TABLE3[k][0]) for k in (1, 2, 3)])
+    substituted = sp.Matrix([[e.subs(_step_one_vertices(k)) for e in printed.TABLE3[k][0]] for k in (1, 2, 3)])
+    derived = sp.Matrix([_table3_row(k) for k in (1, 2, 3)])
+    check = check_equal(substituted, derived, {mu: (sp.Rational(1, 5), sp.Rational(95, 100))})
+    threshold_values = {1: sp.N(gi.strategy1_threshold(), 20), 2: gi.digits(gi.constants()["mu_star"][0], 20)}
+    thresholds = {k: rounds_to(threshold_values[k], printed.TABLE3_THRESHOLDS[k]) for k in (1, 2)}
+    half = {k: [float(sp.N(e.subs(mu, printed.SEC6_MU))) for e in derived.row(k - 1)] for k in (1, 2, 3)}
+    return verdict_from(
+        "table3",
+        SECTION_CUBE,
+        "Table 3: joint limits and cube of the three strategies, from the vertices Q+, Q- of step (i)",
+        paper,
+        derived,
+        holds=check.equal and all(thresholds.values()),
+        method=check.method,
+        evidence=(
+            "rows (rho_min, rho_max, p_min, p_max) for strategies 1-3; printed rows with Q+, Q- of step (i) substituted "
+            "(Q-axis technique (16) for #1, #2; the W_rho bounds (38) for #3) vs the geometry: #1 the joint range of the "
+            "cube by (3) at Q- and at (p(Q+), 0, 0), #2 and #3 the largest cube inside the joint limits (S+ coordinate by (1)); "
+            f"{check.evidence}. Remarks: strategy 1's threshold {float(threshold_values[1]):.6f} rounds to "
+            f"{printed.TABLE3_THRESHOLDS[1]} ({thresholds[1]}; claim sec5.3-threshold), strategy 2's mu* = "
+            f"{float(threshold_values[2]):.6f} rounds to {printed.TABLE3_THRESHOLDS[2]} ({thresholds[2]}; claim "
+            "sec5.3-strategy2-0.54); the remarks on the specifications are claims prop1, prop2 and corollary. "
+            "Rows #2 and #3 print the same formulas: they differ only in step (i), where #3 raises rho(Q-) to the R- bound "
+            "for mu < mu*. At mu = 1/2: " + "; ".join(f"#{k} " + ", ".join(f"{x:.4f}" for x in row) for k, row in half.items())
+        ),
     )
 
 
