@@ -6,7 +6,7 @@ tests check these numbers, not pixels. Grids are parameters: coarse under test, 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -157,7 +157,7 @@ class ContourData:
     mu_max: Array
     mu_min_points: Array
     off: NDArray[np.bool_]
-    boundaries: dict[str, tuple[Array, Array]] = field(default_factory=dict)
+    boundaries: dict[str, tuple[Array, Array]]
 
 
 def exact_mu_min(rho_min: float, rho_max: float) -> float:

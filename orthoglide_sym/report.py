@@ -70,6 +70,11 @@ def _md_cell(text: str | None) -> str:
     return (text or "").replace("|", "\\|").replace("\n", " ")
 
 
+def _md_line(text: str | None) -> str:
+    """Text for a Markdown paragraph or list item: on one line."""
+    return (text or "").replace("\n", " ")
+
+
 def _md_formula(latex: str | None, plain: str) -> str:
     if latex:
         return "$" + latex.replace("|", "\\vert ").replace("\n", " ") + "$"
@@ -87,11 +92,11 @@ def markdown(figures: list[str]) -> str:
     lines += [f"| {v} | {n} |" for v, n in counts.items()]
     lines += ["", *_md_coverage(entries), "", "## Errata", ""]
     for c in (c for c in entries if c["verdict"] == "erratum"):
-        lines += [f"### {c['id']}: {_md_cell(c['title'])}", "",
+        lines += [f"### {c['id']}: {_md_line(c['title'])}", "",
                   f"- printed: {_md_formula(c['paper_latex'], c['paper'])}",
-                  f"- corrected: {_md_cell(c['corrected'])}",
+                  f"- corrected: {_md_line(c['corrected'])}",
                   f"- derived: {_md_formula(c['derived_latex'], c['derived'])}",
-                  f"- evidence ({c['method']}): {_md_cell(c['evidence'])}", ""]
+                  f"- evidence ({c['method']}): {_md_line(c['evidence'])}", ""]
     lines += ["## Claims", ""]
     for section, group in _grouped(entries).items():
         lines += [f"### {section}", "", "| id | title | paper | ours | method | verdict | evidence | corrected |",
