@@ -137,11 +137,12 @@ def fig10(res: Resolution) -> Any:
 
 def fig11a(res: Resolution) -> Any:
     fig, ax = plt.subplots(figsize=(6, 5))
-    for (name, (mu, lo, hi)), style in zip(fd.symmetric_lines().items(), ("-", "--")):
-        ax.plot(lo, hi, linestyle=style, label=name)
-        for m in (0.3, 0.5, 0.7, 0.9):
+    for (name, (mu, lo, hi)), style, offset in zip(fd.symmetric_lines().items(), ("-", "--"), ((4, 4), (-14, -12))):
+        line, = ax.plot(lo, hi, linestyle=style, label=name)
+        for m in (0.3, 0.4, 0.5, 0.7, 0.9):
             k = int(np.argmin(np.abs(mu - m)))
-            ax.annotate(f"{m}", (lo[k], hi[k]), fontsize=7)
+            ax.plot(lo[k], hi[k], ".", color=line.get_color())
+            ax.annotate(f"mu={m}", (lo[k], hi[k]), textcoords="offset points", xytext=offset, fontsize=7, color=line.get_color())
     ax.set(xlim=(0, 1), ylim=(1, fd.SQRT_3_2), xlabel="rho_min", ylabel="rho_max",
            title="Fig. 11a: symmetric bounds [mu, 1/mu] on the rho_min x rho_max plane")
     ax.legend(fontsize=8)

@@ -111,7 +111,7 @@ def markdown(figures: list[str]) -> str:
     if figures:
         lines += [f"![{CAPTIONS[n]}](figures/{n}.png)\n\n{CAPTIONS[n]} ([SVG](figures/{n}.svg))\n" for n in figures]
     else:
-        lines += ["The figures were not drawn (they need the optional extra: `pip install 'orthoglide-sym[figures]'`).", ""]
+        lines += ["Not drawn in this run (--no-figures); drawing them needs the optional extra `pip install 'orthoglide-sym[figures]'`.", ""]
     return "\n".join(lines)
 
 
@@ -190,7 +190,7 @@ def page(figures: dict[str, bytes]) -> str:
         out.append("</table>")
     out.append("<h2>Figures</h2>")
     if not figures:
-        out.append("<p>The figures were not drawn (they need the optional extra: pip install 'orthoglide-sym[figures]').</p>")
+        out.append("<p>Not drawn in this run (--no-figures); drawing them needs the optional extra: pip install 'orthoglide-sym[figures]'.</p>")
     for name, png in figures.items():
         data = base64.b64encode(png).decode("ascii")
         out.append(f'<figure><img alt="{_h(CAPTIONS[name])}" src="data:image/png;base64,{data}">'

@@ -117,10 +117,9 @@ def test_every_figure_has_a_caption_and_a_drawing():
     assert list(figures.FIGURES) == list(fd.CAPTIONS)
 
 
-def test_write_figures_writes_each_figure_as_png_and_svg(tmp_path):
-    written = figures.write_figures(tmp_path, None, figures.DRAFT)
-    assert sorted(p.name for p in written) == sorted(f"{n}.{e}" for n in fd.CAPTIONS for e in ("png", "svg"))
-    for path in written:
-        head = path.read_bytes()[:8]
-        assert head == b"\x89PNG\r\n\x1a\n" if path.suffix == ".png" else head.startswith(b"<?xml")
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(p.name for p in written)  # no temporary files left
+def test_write_figures_writes_png_and_svg_whole(tmp_path):
+    """One figure here; tests/test_report.py draws them all through the report command."""
+    written = figures.write_figures(tmp_path, "fig5", figures.DRAFT)
+    assert [p.name for p in written] == ["fig5.png", "fig5.svg"]
+    assert written[0].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and written[1].read_bytes().startswith(b"<?xml")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig5.png", "fig5.svg"]  # no temporary files left

@@ -104,7 +104,9 @@ def test_report_without_figures_has_summary_errata_and_one_row_per_claim(tmp_pat
 def test_report_embeds_every_figure(tmp_path, capsys):
     code, _, _ = run(capsys, "report", "--out", str(tmp_path), "--draft")
     assert code == 0
-    assert sorted(p.name for p in (tmp_path / "figures").iterdir()) == sorted(f"{n}.{e}" for n in CAPTIONS for e in ("png", "svg"))
+    files = sorted((tmp_path / "figures").iterdir())
+    assert [p.name for p in files] == sorted(f"{n}.{e}" for n in CAPTIONS for e in ("png", "svg"))  # each figure, no temporaries
+    assert all(p.read_bytes()[:4] == b"\x89PNG" if p.suffix == ".png" else p.read_bytes().startswith(b"<?xml") for p in files)
     checker = _Checker()
     checker.feed((tmp_path / "report.html").read_text(encoding="utf-8"))
     assert len(checker.images) == len(CAPTIONS) and all(s.startswith("data:image/png;base64,iVBOR") for s in checker.images)
