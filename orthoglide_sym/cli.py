@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from . import __version__, claims, cli_certify, cli_design, cli_indices, cli_qaxis, jacobian, kinematics
+from . import __version__, claims, cli_certify, cli_design, cli_indices, cli_qaxis, cli_report, jacobian, kinematics
 from .cli_support import Parser, UsageError, emit, fmt, number, sign
 from .errors import OrthoglideError
 from .validate import positive
@@ -77,7 +77,7 @@ def register_backbone(sub: Any) -> None:
 
 
 # Each area of the command registers its subcommands here, in the order of the paper.
-REGISTRARS = [register_backbone, cli_qaxis.register, cli_indices.register, cli_design.register, cli_certify.register]
+REGISTRARS = [register_backbone, cli_qaxis.register, cli_indices.register, cli_design.register, cli_certify.register, cli_report.register]
 
 
 def parser() -> argparse.ArgumentParser:

@@ -113,7 +113,7 @@ def largest_cube(rho_min: float, rho_max: float) -> tuple[float, float]:
     return p_min, p_max
 
 
-def _bisect(ok: Callable[[float], bool], bad: float, good: float) -> float:
+def bisect_monotone(ok: Callable[[float], bool], bad: float, good: float) -> float:
     """The point of [bad, good] closest to `bad` where ok holds, assuming ok is monotone along the segment."""
     for _ in range(BISECTION_STEPS):
         mid = (bad + good) / 2
@@ -132,8 +132,8 @@ def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
     if spec.met(Box(lo, hi)):
         return lo, hi
     if not spec.met(Box(1.0 - 1e-9, hi)):
-        hi = _bisect(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
-    return _bisect(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9), hi
+        hi = bisect_monotone(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
+    return bisect_monotone(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9), hi
 
 
 # ------------------------------------------------------------------------------------------- designs
