@@ -16,11 +16,11 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import jacobian, kinematics
+from . import jacobian, kinematics, transmission
 from .claims import ids_unique
 from .codegen import header, render_module
 
-SECTIONS = (kinematics, jacobian)  # in paper order; each has claims() and module()
+SECTIONS = (kinematics, jacobian, transmission)  # in paper order; each has claims() and module()
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = ROOT / "generated"
 
