@@ -13,7 +13,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from . import __version__, claims, jacobian, kinematics
+from . import __version__, claims, cli_workspace, jacobian, kinematics
 from .cli_support import Parser, UsageError, emit, fmt, number, sign
 from .errors import OrthoglideError
 from .validate import positive
@@ -76,7 +76,7 @@ def register_backbone(sub: Any) -> None:
 
 
 # Each area of the command registers its subcommands here, in the order of the paper.
-REGISTRARS = [register_backbone]
+REGISTRARS = [register_backbone, cli_workspace.register]
 
 
 def parser() -> argparse.ArgumentParser:

@@ -66,7 +66,7 @@ REPAIR_RATIO = 1e3
 """Where sigma1 > REPAIR_RATIO sigma2, sigma2 comes from the adjugate (see generated/transmission.py)."""
 
 
-def _factors_chunk(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array) -> tuple[Array, Array, Array]:
+def factors_from_pose(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array) -> tuple[Array, Array, Array]:
     """(lambda_min, lambda_mid, lambda_max) by the generated kernels, for one chunk, unchecked.
 
     sigma2 from the gap of the trigonometric solution has a relative rounding error of about
@@ -105,5 +105,165 @@ def transmission_factors(p: Any, L: float = 1.0) -> Array:
         args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *rho.T))
         if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
             raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
-        out[start : start + len(chunk)] = np.stack(_factors_chunk(*args), axis=-1)
+        out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
     return out.reshape(p.shape)
+
+
+def _factors(points: Array) -> Array:
+    """Transmission factors (n, 3) at points of the open unit sphere (L = 1), chunked, unchecked.
+
+    Infinite on the parallel singularity (a scan can land on it); no warnings.
+    """
+    out = np.empty_like(points)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for start in range(0, len(points), CHUNK):
+            chunk = points[start : start + CHUNK]
+            rho = _gk.inverse_kinematics(chunk[:, 0], chunk[:, 1], chunk[:, 2], 1.0, 1, 1, 1)
+            args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *rho))
+            out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
+    return out
+
+
+def _in_w0(points: Array) -> Array:
+    """Membership of W0 for points of the open unit sphere: assembly mode m = -1 (eq4-index-m)."""
+    rho = _gk.inverse_kinematics(points[:, 0], points[:, 1], points[:, 2], 1.0, 1, 1, 1)
+    return _gj.parallel_singularity_numerator(*points.T, *rho) < 0
+
+
+@dataclass(frozen=True)
+class Region:
+    """W0, or the dextrous part of W0 where mu_min <= lambda_min and lambda_max <= mu_max (either bound optional)."""
+
+    mu_min: float | None = None
+    mu_max: float | None = None
+
+    @property
+    def bounded(self) -> bool:
+        return self.mu_min is not None or self.mu_max is not None
+
+    def bounds_hold(self, points: Array) -> Array:
+        """Whether the factor bounds hold at the points (all true without bounds)."""
+        hold = np.ones(len(points), bool)
+        if self.bounded:
+            factors = _factors(points)
+            if self.mu_min is not None:
+                hold &= factors[:, 0] >= self.mu_min
+            if self.mu_max is not None:
+                hold &= factors[:, 2] <= self.mu_max
+        return hold
+
+    def contains(self, points: Array) -> Array:
+        return _in_w0(points) & self.bounds_hold(points)
+
+
+def _directions(n: int) -> tuple[Array, Array]:
+    """Unit vectors and weights (summing to 1): n Gauss-Legendre nodes in cos(polar angle) x 2n azimuths."""
+    z, wz = np.polynomial.legendre.leggauss(n)
+    azimuth = (np.arange(2 * n) + 0.5) * np.pi / n
+    Z, PHI = np.meshgrid(z, azimuth, indexing="ij")
+    S = np.sqrt(1 - Z**2)
+    u = np.stack([S * np.cos(PHI), S * np.sin(PHI), Z], axis=-1).reshape(-1, 3)
+    return u, np.repeat(wz / (4 * n), 2 * n)
+
+
+def _scan_radii(scan: int) -> Array:
+    """0 (the isotropic point, inside every region), scan - 1 inner nodes, and the sphere (just inside)."""
+    return np.concatenate([[0.0], np.arange(1, scan) / scan, [1 - 2.0**-40]])
+
+
+def _ray_volumes(u: Array, inside: Array, radii: Array, region: Region) -> tuple[Array, Array]:
+    """Per-ray (rays, set) volumes as fractions of the sphere's: r*^3, and the integral of d(r^3) over membership.
+
+    `inside` (rays, nodes) is the scanned membership; each change between two nodes is bisected.
+    """
+    ray, cell = np.nonzero(inside[:, :-1] != inside[:, 1:])  # row-major: sorted by ray, then radius
+    lo, hi = radii[cell], radii[cell + 1]
+    leaving = inside[ray, cell]
+    for _ in range(BISECTIONS):
+        mid = (lo + hi) / 2
+        same = region.contains(u[ray] * mid[:, None]) == leaving
+        lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+    cube = ((lo + hi) / 2) ** 3
+    first = np.ones(len(u))
+    rays_hit, index = np.unique(ray, return_index=True)
+    first[rays_hit] = cube[index]
+    whole = inside[:, -1] + np.bincount(ray, weights=np.where(leaving, cube, -cube), minlength=len(u))
+    return first, whole
+
+
+def _integrate(region: Region, n: int, scan: int, tick: Callable[[], None]) -> dict[str, tuple[float, float]]:
+    """{method: (V0, V_region)} as fractions of the sphere's volume, with n x 2n directions and `scan` nodes."""
+    u, w = _directions(n)
+    radii = _scan_radii(scan)
+    block = max(1, 4 * CHUNK // len(radii))
+    totals = np.zeros((2, 2))  # [W0, region] x [rays, set]
+    for start in range(0, len(u), block):
+        ub, wb = u[start : start + block], w[start : start + block]
+        points = (ub[:, None, :] * radii[None, 1:, None]).reshape(-1, 3)
+        w0 = _in_w0(points)
+        scans = [(Region(), w0)] + ([(region, w0 & region.bounds_hold(points))] if region.bounded else [])
+        for row, (member, scanned) in enumerate(scans):
+            inside = np.concatenate([np.ones((len(ub), 1), bool), scanned.reshape(len(ub), -1)], axis=1)
+            totals[row] += [wb @ v for v in _ray_volumes(ub, inside, radii, member)]
+        tick()
+    if not region.bounded:
+        totals[1] = totals[0]
+    return {method: (totals[0, k], totals[1, k]) for k, method in enumerate(METHODS)}
+
+
+@dataclass(frozen=True)
+class Volume:
+    """A volume fraction with its error bar (half-width), of the sphere |p| < L or of V0."""
+
+    fraction: float
+    error: float
+    of: str  # "sphere" or "V0"
+    method: str  # "rays" or "set"
+    samples: int  # directions of the main quadrature
+    mu_min: float | None = None
+    mu_max: float | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def volume(
+    mu_min: float | None = None,
+    mu_max: float | None = None,
+    method: str = "rays",
+    samples: int = DEFAULT_SAMPLES,
+    progress: Progress | None = None,
+) -> Volume:
+    """V0 as a fraction of the sphere's volume (no bounds), or the dextrous part of W0 as a fraction of V0.
+
+    `mu_min` in (0, 1) bounds lambda_min from below and `mu_max` > 1 bounds lambda_max from above
+    (the isotropic point, all factors 1, is inside every such region). `method` is "rays" (the
+    star-shaped part reached from p0 along rays, as the paper computed Table 2) or "set".
+    `samples` is about the number of ray directions (2 n^2, n Gauss-Legendre nodes).
+    """
+    region = Region(
+        None if mu_min is None else in_interval("mu_min", mu_min, 0.0, 1.0),
+        None if mu_max is None else in_interval("mu_max", mu_max, 1.0, math.inf),
+    )
+    if method not in METHODS:
+        raise InputError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 32:
+        raise InputError(f"samples must be an integer >= 32, got {samples!r}")
+    n = max(4, round(math.sqrt(samples / 2)))
+    runs = ((n, SCAN), (n // 2, SCAN), (n, SCAN // 2))
+    blocks = [math.ceil(2 * k * k / max(1, 4 * CHUNK // (scan + 1))) for k, scan in runs]
+    done = 0
+
+    def tick() -> None:
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done, sum(blocks))
+
+    (v0, vr), *coarse = [_integrate(region, k, scan, tick)[method] for k, scan in runs]
+    e0 = sum(abs(v0 - c[0]) for c in coarse)
+    er = sum(abs(vr - c[1]) for c in coarse)
+    if not region.bounded:
+        return Volume(float(v0), float(e0), "sphere", method, 2 * n * n)
+    fraction = vr / v0
+    return Volume(float(fraction), float(er / v0 + fraction * e0 / v0), "V0", method, 2 * n * n, region.mu_min, region.mu_max)

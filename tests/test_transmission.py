@@ -29,7 +29,7 @@ def _pose(p):
 
 
 def _kernel(p, rho):
-    return np.array(workspace._factors_chunk(*(np.atleast_1d(v) for v in (*p, *rho))))[:, 0]
+    return np.array(workspace.factors_from_pose(*(np.atleast_1d(v) for v in (*p, *rho))))[:, 0]
 
 
 def _svd(p, rho):

@@ -1,0 +1,140 @@
+"""Section 6: sensitivity of the prototype's transmission factors to a joint encoder offset.
+
+The model (the paper states none; this one reproduces its upper ends, claim sec6-encoder-offset):
+
+  * the controller believes the nominal geometry (link length L and encoder zeros) and drives
+    the tool through the commanded cube [p_min, p_max]^3 by the inverse kinematics (3),
+    commanding the joint values rho_c = IK(p);
+  * the encoders of the joints named in `joints` are offset by `offset` mm, all with its sign:
+    the actual joint values are rho_a = rho_c + offset on those joints;
+  * the mechanism then sits at p_a = DK(rho_a), eq. (4), in the assembly mode m = -1, and its
+    transmission factors are the singular values of J at (p_a, rho_a);
+  * mu_cube = [min lambda_min, max lambda_max] over the commanded cube.
+
+The extremes are found on a grid over the cube refined by a pattern search (deterministic).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from .errors import InputError, OutsideWorkspaceError, SingularPoseError
+from .generated import jacobian as _gj
+from .generated import kinematics as _gk
+from .kinematics import SINGULAR_TOLERANCE, Array
+from .validate import in_interval, positive, real
+from .workspace import factors_from_pose
+
+AXES = "xyz"
+GRID = 17
+"""Grid points per cube edge before the pattern search."""
+
+
+@dataclass(frozen=True)
+class Design:
+    """A design of Table 3: link length L (mm) and, normalised to L = 1, the cube and joint limits."""
+
+    cube: float  # edge of the cubic workspace, mm
+    mu: float  # transmission factors in [mu, 1/mu]
+    L: float
+    p_min: float
+    p_max: float
+    rho_min: float
+    rho_max: float
+
+
+def prototype_design(cube: float = 200.0, mu: float = 0.5) -> Design:
+    """Design strategy #1 of Table 3 for a `cube` mm cube with factors in [mu, 1/mu] (the prototype: 200 mm, 0.5).
+
+    Q-axis range from eq. (16) with lambda_min = mu, lambda_max = 1/mu:
+    chi_1 = max(1 - 1/mu, (mu - 1)/2), chi_2 = min(1 - mu, (1/mu - 1)/2); then
+    p_min = p(chi_2), p_max = p(chi_1), rho_min = rho(chi_2), rho_max = 1 + p_max (Table 3, #1),
+    and L = cube/(p_max - p_min). Stands in for the design module of the lead's area.
+    """
+    cube = positive("cube", cube)
+    mu = in_interval("mu", mu, 0.0, 1.0)
+    chi1 = max(1 - 1 / mu, (mu - 1) / 2)
+    chi2 = min(1 - mu, (1 / mu - 1) / 2)
+    p_min, p_max = float(_gj.qaxis_p_from_chi(chi2, 1.0)), float(_gj.qaxis_p_from_chi(chi1, 1.0))
+    rho_min = float(_gj.qaxis_rho_from_chi(chi2, 1.0))
+    return Design(cube, mu, cube / (p_max - p_min), p_min, p_max, rho_min, 1 + p_max)
+
+
+@dataclass(frozen=True)
+class OffsetResult:
+    offset: float  # mm
+    joints: str
+    mu_cube: tuple[float, float]
+    at_min: tuple[float, float, float]  # commanded point (mm) of the smallest factor
+    at_max: tuple[float, float, float]  # commanded point (mm) of the largest factor
+    design: Design
+
+    def model(self) -> dict[str, str]:
+        d = self.design
+        return {
+            "joints": self.joints,
+            "actual_joints": f"commanded + ({self.offset:+g} mm) on joint(s) {self.joints}",
+            "controller": f"nominal geometry (L = {d.L:.1f} mm, encoder zeros); commands the cube through eq. (3)",
+            "pose": "actual tool point by eq. (4), assembly mode m = -1",
+            "factors": "singular values of J at the actual pose",
+            "set": f"the commanded cube [{d.p_min * d.L:.1f}, {d.p_max * d.L:.1f}]^3 mm",
+        }
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "offset": self.offset,
+            "model": self.model(),
+            "mu_cube": list(self.mu_cube),
+            "at_min": list(self.at_min),
+            "at_max": list(self.at_max),
+            "design": asdict(self.design),
+        }
+
+
+def _factors_at(commanded: Array, delta: Array) -> Array:
+    """Factors (n, 3) at the actual poses of commanded points (L = 1) with joint offsets delta (3,)."""
+    rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
+    if np.any(_gk.direct_kinematics_margin(*rho.T, 1.0) <= SINGULAR_TOLERANCE):
+        raise OutsideWorkspaceError("the offset takes the joints of the cube onto or beyond the parallel singularity")
+    actual = np.stack(_gk.direct_kinematics(*rho.T, 1.0, -1), axis=-1)
+    args = tuple(np.ascontiguousarray(a) for a in (*actual.T, *rho.T))
+    if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
+        raise SingularPoseError("the offset takes the cube onto the parallel singularity")
+    return np.stack(factors_from_pose(*args), axis=-1)
+
+
+def _extremum(values: Any, lo: float, hi: float) -> tuple[float, Array]:
+    """Largest value of values(points) over the cube [lo, hi]^3: a grid, then a pattern search from its best node."""
+    axis = np.linspace(lo, hi, GRID)
+    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)
+    scores = values(grid)
+    best, best_score = grid[np.argmax(scores)], float(np.max(scores))
+    stencil = np.stack(np.meshgrid(*[np.array([-1.0, 0.0, 1.0])] * 3, indexing="ij"), axis=-1).reshape(-1, 3)
+    step = (hi - lo) / (GRID - 1)
+    while step > 1e-12 * (hi - lo):
+        trial = np.clip(best + step * stencil, lo, hi)
+        scores = values(trial)
+        k = int(np.argmax(scores))
+        if scores[k] > best_score:
+            best, best_score = trial[k], float(scores[k])
+        else:
+            step /= 2
+    return best_score, best
+
+
+def encoder_offset(offset: float, joints: str = AXES, design: Design | None = None) -> OffsetResult:
+    """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
+    offset = real("offset", offset)
+    if not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
+        raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
+    design = prototype_design() if design is None else design
+    delta = np.array([offset / design.L if a in joints else 0.0 for a in AXES])
+    low, at_min = _extremum(lambda p: -_factors_at(p, delta)[:, 0], design.p_min, design.p_max)
+    high, at_max = _extremum(lambda p: _factors_at(p, delta)[:, 2], design.p_min, design.p_max)
+    def mm(p: Array) -> tuple[float, float, float]:
+        return tuple(float(v) * design.L for v in p)
+
+    return OffsetResult(offset, "".join(a for a in AXES if a in joints), (-low, high), mm(at_min), mm(at_max), design)
