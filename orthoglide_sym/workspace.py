@@ -109,17 +109,18 @@ def transmission_factors(p: Any, L: float = 1.0) -> Array:
     return out.reshape(p.shape)
 
 
-def _factors(points: Array) -> Array:
-    """Transmission factors (n, 3) at points of the open unit sphere (L = 1), chunked, unchecked.
+def factors_at(points: Array, rho: Array | None = None) -> Array:
+    """Transmission factors (n, 3), ascending, at points (n, 3) of the open unit sphere (L = 1), unchecked.
 
-    Infinite on the parallel singularity (a scan can land on it); no warnings.
+    Chunked like `transmission_factors`, without its checks: rho (n, 3) defaults to eq. (3) on
+    the branch s = (+1, +1, +1). Infinite on the parallel singularity, without warnings.
     """
     out = np.empty_like(points)
     with np.errstate(divide="ignore", invalid="ignore"):
         for start in range(0, len(points), CHUNK):
             chunk = points[start : start + CHUNK]
-            rho = _gk.inverse_kinematics(chunk[:, 0], chunk[:, 1], chunk[:, 2], 1.0, 1, 1, 1)
-            args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *rho))
+            joints = _gk.inverse_kinematics(*chunk.T, 1.0, 1, 1, 1) if rho is None else rho[start : start + CHUNK].T
+            args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *joints))
             out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
     return out
 
@@ -145,7 +146,7 @@ class Region:
         """Whether the factor bounds hold at the points (all true without bounds)."""
         hold = np.ones(len(points), bool)
         if self.bounded:
-            factors = _factors(points)
+            factors = factors_at(points)
             if self.mu_min is not None:
                 hold &= factors[:, 0] >= self.mu_min
             if self.mu_max is not None:

@@ -1,7 +1,11 @@
 """The closed-form transmission-factor kernels (generated/transmission.py) against numpy.linalg.svd,
 against 50-digit references, at double eigenvalues and near both singular surfaces."""
 
+import json
+import subprocess
+import sys
 import tracemalloc
+from pathlib import Path
 
 import mpmath
 import numpy as np
@@ -197,3 +201,18 @@ def test_transmission_factors_memory_is_bounded_by_the_chunk():
 def test_transmission_factors_refuses_bad_points(point, error, words):
     with pytest.raises(error, match=words):
         workspace.transmission_factors(point)
+
+
+def test_benchmark_script_runs_and_reports_points_per_second():
+    """benchmarks/transmission.py at a small size: its JSON keys and agreement (no timing is asserted)."""
+    root = Path(__file__).resolve().parent.parent
+    run = subprocess.run(
+        [sys.executable, str(root / "benchmarks" / "transmission.py"), "--points", "3000", "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    data = json.loads(run.stdout)
+    assert data["points"] == 3000 and data["kernel_points_per_s"] > 0 and data["svd_points_per_s"] > 0
+    assert data["ratio"] == pytest.approx(data["kernel_points_per_s"] / data["svd_points_per_s"])
+    assert data["max_relative_difference"] < 1e-9
