@@ -64,3 +64,20 @@ TABLE1 = {
     "P3": (sp.sqrt(sp.Rational(1, 3)), sp.sqrt(sp.Rational(4, 3)), sp.Integer(-1), sp.oo),
     "P4": (sp.sqrt(sp.Rational(1, 2)), sp.sqrt(sp.Rational(1, 2)), -sp.oo, sp.Integer(0)),
 }
+
+# --- Fig. 3, Table 2 and Section 6 (workspace volumes, encoder offset) ---
+# Numbers as printed; strings keep the printed precision (half a unit of the last digit is the
+# printed rounding).
+# Fig. 3 caption: the singularity-free workspace is "97.2% of the sphere volume".
+FIG3_V0_FRACTION = "0.972"
+# Table 2: dextrous workspace as a fraction of V0, by bounds (mu_min, mu_max) on the transmission factors.
+TABLE2 = {
+    (sp.Rational(1, 3), None): "0.84",
+    (sp.Rational(1, 3), sp.Integer(3)): "0.67",
+    (None, sp.Integer(3)): "0.72",
+    (sp.Rational(1, 2), None): "0.51",
+    (sp.Rational(1, 2), sp.Integer(2)): "0.40",
+    (None, sp.Integer(2)): "0.52",
+}
+# Section 6: the prototype's cube transmission factors [min, max] with a joint encoder offset (mm).
+SEC6_OFFSET_MU_CUBE = {5: ("0.50", "2.42"), 10: ("0.50", "3.42")}

@@ -36,7 +36,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import jacobian
+from . import jacobian, numeric
 from .claims import Claim, text, verdict_from
 from .codegen import Function, Module
 from .model import px, py, pz, rx, ry, rz
@@ -72,7 +72,7 @@ def inverse_jacobian_entries() -> dict[sp.Symbol, sp.Expr]:
     P = (px, py, pz)
     entries = {a: P[j] * ROW_SCALES[i] for a, (i, j) in zip(A, ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)))}
     residual = R.xreplace(entries).xreplace(dict(zip(ROW_SCALES, row_scales()))) - jacobian.inverse_jacobian()
-    if any(sp.simplify(e) != 0 for e in residual):
+    if any(sp.cancel(e) != 0 for e in residual):
         raise ValueError("the derived inverse Jacobian (5) is not I + (p_j/(p_i - rho_i))")
     return entries
 
@@ -217,7 +217,7 @@ def _root_checks() -> list[tuple[str, bool]]:
 def claims() -> Iterator[Claim]:
     residuals = charpoly_residuals()
     det_R = R.det().xreplace(inverse_jacobian_entries()).xreplace(dict(zip(ROW_SCALES, row_scales())))
-    eq6 = sp.simplify(det_R - jacobian.inverse_jacobian_det()) == 0
+    eq6 = sp.cancel(det_R - jacobian.inverse_jacobian_det()) == 0
     checks = _root_checks()
     yield verdict_from(
         "sec4.3-transmission-factors",
@@ -237,6 +237,7 @@ def claims() -> Iterator[Claim]:
             + "; ".join(f"{name}: {'identity' if ok else 'FAILS'}" for name, ok in checks)
         ),
     )
+    yield from numeric.claims()
 
 
 def module() -> Module:

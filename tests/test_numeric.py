@@ -1,0 +1,94 @@
+"""derivations/numeric.json, the stored evidence of Fig. 3, Table 2 and Section 6: current, precise
+enough, reproduced at a coarse resolution, and turned into claims."""
+
+import json
+
+import pytest
+
+from derivations import numeric
+from orthoglide_sym import sensitivity, workspace
+
+COARSE = 512
+
+
+def _stored():
+    results = numeric.load()
+    assert results is not None, "derivations/numeric.json is stale: python -m derivations.numeric"
+    return results
+
+
+def _volume_arguments(argv):
+    """(mu_min, mu_max, method, samples) of a `workspace volume` command line."""
+    def value(flag):
+        return argv[argv.index(flag) + 1] if flag in argv else None
+
+    lo, hi = value("--mu-min"), value("--mu-max")
+    return (None if lo is None else float(lo), None if hi is None else float(hi), value("--method"), int(value("--samples")))
+
+
+def test_store_holds_exactly_the_commands_of_the_step():
+    assert set(_stored()) == set(numeric.commands()) | {"v0-no-lower-limit"}
+
+
+def test_stored_error_bars_meet_the_targets():
+    """+-0.05 percentage points for V0, +-0.005 for the Table 2 fractions."""
+    results = _stored()
+    for key, entry in results.items():
+        if key.startswith("v0-") and key != "v0-no-lower-limit":
+            assert entry["result"]["error"] <= 5e-4, key
+        if key.startswith("table2-"):
+            assert entry["result"]["error"] <= 5e-3, key
+
+
+@pytest.mark.parametrize("key", [k for k, argv in numeric.commands().items() if argv[0] == "workspace"])
+def test_stored_volumes_agree_with_a_coarse_recomputation(key):
+    stored = _stored()[key]["result"]
+    lo, hi, method, _ = _volume_arguments(numeric.commands()[key])
+    coarse = workspace.volume(lo, hi, method, samples=COARSE)
+    assert abs(coarse.fraction - stored["fraction"]) <= coarse.error + stored["error"]
+    assert (coarse.of, coarse.method) == (stored["of"], stored["method"])
+
+
+@pytest.mark.parametrize("mm, joints", numeric.OFFSETS)
+def test_stored_offsets_are_recomputed_exactly(mm, joints):
+    stored = _stored()[f"offset-{mm}-{joints}"]["result"]
+    assert list(sensitivity.encoder_offset(mm, joints).mu_cube) == pytest.approx(stored["mu_cube"], rel=1e-12)
+
+
+def test_monte_carlo_reading_agrees_at_a_smaller_size():
+    stored = _stored()["v0-no-lower-limit"]["result"]
+    small = numeric.v0_without_lower_joint_limit(points=200_000, seed=7)
+    assert abs(small["fraction"] - stored["fraction"]) <= small["error"] + stored["error"]
+
+
+def test_claims_compare_with_the_printed_precision():
+    assert numeric._matches(0.9497, 0.0, "0.95") and not numeric._matches(0.9497, 0.0, "0.972")
+    assert numeric._matches(0.5074, 0.0, "0.51") and not numeric._matches(0.5074, 0.0, "0.50")
+    assert numeric._matches(0.506, 0.002, "0.50")  # within half a unit plus the error bar
+
+
+def test_claims_from_the_store():
+    claims = {c.id: c for c in numeric.claims()}
+    assert {c.verdict for c in claims.values()} == {"not-reproduced"}
+    assert "0.9497" in claims["fig3-volume"].derived and "None gives 0.972" in claims["fig3-volume"].evidence
+    assert "5 of the six printed values" in claims["table2"].evidence
+    assert "2.4190" in claims["sec6-encoder-offset"].derived and "Closest, +xyz" in claims["sec6-encoder-offset"].evidence
+
+
+def test_claims_are_pending_without_a_current_store(tmp_path, monkeypatch):
+    monkeypatch.setattr(numeric, "STORE", tmp_path / "numeric.json")
+    assert {c.verdict for c in numeric.claims()} == {"pending"}
+    (tmp_path / "numeric.json").write_text(json.dumps({"results": {"v0-rays": {"command": "old"}}}), encoding="utf-8")
+    assert {c.verdict for c in numeric.claims()} == {"pending"}
+
+
+def test_step_writes_the_store(tmp_path, monkeypatch, capsys):
+    """python -m derivations.numeric, on a reduced list: it runs the shipped command and stores command and output."""
+    store = tmp_path / "numeric.json"
+    monkeypatch.setattr(numeric, "STORE", store)
+    monkeypatch.setattr(numeric, "commands", lambda: {"v0-rays": ["workspace", "volume", "--samples", "64", "--json", "--quiet"]})
+    monkeypatch.setattr(numeric, "v0_without_lower_joint_limit", lambda: {"fraction": 1.0, "error": 0.1})
+    assert numeric.main() == 0
+    data = json.loads(store.read_text(encoding="utf-8"))
+    assert data["results"]["v0-rays"]["command"] == "orthoglide workspace volume --samples 64 --json --quiet"
+    assert data["results"]["v0-rays"]["result"]["of"] == "sphere" and numeric.load() is not None
