@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -157,14 +158,21 @@ class Region:
         return _in_w0(points) & self.bounds_hold(points)
 
 
-def _directions(n: int) -> tuple[Array, Array]:
-    """Unit vectors and weights (summing to 1): n Gauss-Legendre nodes in cos(polar angle) x 2n azimuths."""
-    z, wz = np.polynomial.legendre.leggauss(n)
-    azimuth = (np.arange(2 * n) + 0.5) * np.pi / n
-    Z, PHI = np.meshgrid(z, azimuth, indexing="ij")
-    S = np.sqrt(1 - Z**2)
-    u = np.stack([S * np.cos(PHI), S * np.sin(PHI), Z], axis=-1).reshape(-1, 3)
-    return u, np.repeat(wz / (4 * n), 2 * n)
+@cache
+def _gauss_legendre(n: int) -> tuple[Array, Array]:
+    return np.polynomial.legendre.leggauss(n)
+
+
+def _directions(n: int, start: int, stop: int) -> tuple[Array, Array]:
+    """Directions start..stop-1 of the n x 2n grid (n Gauss-Legendre nodes in cos(polar angle) x 2n
+    azimuths, row-major) and their weights; all 2 n^2 weights sum to 1. Built per block: memory
+    does not grow with the number of directions."""
+    z, wz = _gauss_legendre(n)
+    row, column = np.divmod(np.arange(start, stop), 2 * n)
+    azimuth = (column + 0.5) * np.pi / n
+    sine = np.sqrt(1 - z[row] ** 2)
+    u = np.stack([sine * np.cos(azimuth), sine * np.sin(azimuth), z[row]], axis=-1)
+    return u, wz[row] / (4 * n)
 
 
 def _scan_radii(scan: int) -> Array:
@@ -192,14 +200,18 @@ def _ray_volumes(u: Array, inside: Array, radii: Array, region: Region) -> tuple
     return first, whole
 
 
+def _block(scan: int) -> int:
+    """Directions per block: about 4 CHUNK scan points."""
+    return max(1, 4 * CHUNK // (scan + 1))
+
+
 def _integrate(region: Region, n: int, scan: int, tick: Callable[[], None]) -> dict[str, tuple[float, float]]:
     """{method: (V0, V_region)} as fractions of the sphere's volume, with n x 2n directions and `scan` nodes."""
-    u, w = _directions(n)
     radii = _scan_radii(scan)
-    block = max(1, 4 * CHUNK // len(radii))
+    block = _block(scan)
     totals = np.zeros((2, 2))  # [W0, region] x [rays, set]
-    for start in range(0, len(u), block):
-        ub, wb = u[start : start + block], w[start : start + block]
+    for start in range(0, 2 * n * n, block):
+        ub, wb = _directions(n, start, min(start + block, 2 * n * n))
         points = (ub[:, None, :] * radii[None, 1:, None]).reshape(-1, 3)
         w0 = _in_w0(points)
         scans = [(Region(), w0)] + ([(region, w0 & region.bounds_hold(points))] if region.bounded else [])
@@ -252,7 +264,7 @@ def volume(
         raise InputError(f"samples must be an integer >= 32, got {samples!r}")
     n = max(4, round(math.sqrt(samples / 2)))
     runs = ((n, SCAN), (n // 2, SCAN), (n, SCAN // 2))
-    blocks = [math.ceil(2 * k * k / max(1, 4 * CHUNK // (scan + 1))) for k, scan in runs]
+    blocks = [math.ceil(2 * k * k / _block(scan)) for k, scan in runs]
     done = 0
 
     def tick() -> None:

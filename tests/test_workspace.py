@@ -115,3 +115,20 @@ def test_cli_volume_bad_input_is_one_line_and_exit_2(capsys, argv, words):
     assert main(argv) == 2
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1 and words in err
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_cli_volume_shows_a_bar_on_a_terminal_unless_quiet(capsys, monkeypatch):
+    terminal = _Terminal()
+    monkeypatch.setattr("orthoglide_sym.progress.sys.stderr", terminal)
+    assert main(["workspace", "volume", "--samples", "512"]) == 0
+    assert terminal.getvalue().startswith("\rvolume [") and terminal.getvalue().endswith("100%\n")
+    terminal.seek(0)
+    terminal.truncate()
+    assert main(["workspace", "volume", "--samples", "512", "--quiet"]) == 0
+    assert terminal.getvalue() == ""
+    capsys.readouterr()
