@@ -103,18 +103,18 @@ def transmission_factors(p: Any, L: float = 1.0) -> Array:
     for start in range(0, len(flat), CHUNK):
         chunk = flat[start : start + CHUNK]
         rho = kinematics.inverse_kinematics(chunk, L)
-        args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *rho.T))
-        if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
+        if np.any(np.abs(_gj.inverse_jacobian_det(*chunk.T, *rho.T)) <= SINGULAR_TOLERANCE):
             raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
-        out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
+        out[start : start + len(chunk)] = factors_at(chunk, rho)
     return out.reshape(p.shape)
 
 
 def factors_at(points: Array, rho: Array | None = None) -> Array:
-    """Transmission factors (n, 3), ascending, at points (n, 3) of the open unit sphere (L = 1), unchecked.
+    """Transmission factors (n, 3), ascending, at tool points (n, 3), chunked and unchecked.
 
-    Chunked like `transmission_factors`, without its checks: rho (n, 3) defaults to eq. (3) on
-    the branch s = (+1, +1, +1). Infinite on the parallel singularity, without warnings.
+    rho (n, 3) defaults to eq. (3) on the branch s = (+1, +1, +1) with L = 1 (points of the
+    open unit sphere); given, any L will do (the factors depend on p/L and rho/L only).
+    Infinite on the parallel singularity, without warnings.
     """
     out = np.empty_like(points)
     with np.errstate(divide="ignore", invalid="ignore"):
