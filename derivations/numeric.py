@@ -38,6 +38,7 @@ V0_SAMPLES = 131072
 TABLE2_SAMPLES = 32768
 MC_POINTS = 4_000_000
 MC_SEED = 20040101
+MC_COMMAND = f"python -m derivations.numeric (Monte Carlo, {MC_POINTS} points, seed {MC_SEED})"
 OFFSETS = ((5, "xyz"), (10, "xyz"), (-5, "xyz"), (-10, "xyz"), (5, "x"), (10, "x"), (5, "xy"), (10, "xy"))
 
 
@@ -104,10 +105,7 @@ def run(argv: list[str]) -> dict[str, Any]:
 
 def compute() -> dict[str, Any]:
     results = {key: {"command": command_line(argv), "result": run(argv)} for key, argv in commands().items()}
-    results["v0-no-lower-limit"] = {
-        "command": f"python -m derivations.numeric (Monte Carlo, {MC_POINTS} points, seed {MC_SEED})",
-        "result": v0_without_lower_joint_limit(),
-    }
+    results["v0-no-lower-limit"] = {"command": MC_COMMAND, "result": v0_without_lower_joint_limit()}
     return {"regenerate": "python -m derivations.numeric", "results": results}
 
 
@@ -123,7 +121,7 @@ def load() -> dict[str, dict[str, Any]] | None:
     if not STORE.exists():
         return None
     results = json.loads(STORE.read_text(encoding="utf-8"))["results"]
-    expected = {key: command_line(argv) for key, argv in commands().items()}
+    expected = {key: command_line(argv) for key, argv in commands().items()} | {"v0-no-lower-limit": MC_COMMAND}
     if {key: results.get(key, {}).get("command") for key in expected} != expected:
         return None
     return results

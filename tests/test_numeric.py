@@ -87,7 +87,7 @@ def test_step_writes_the_store(tmp_path, monkeypatch, capsys):
     store = tmp_path / "numeric.json"
     monkeypatch.setattr(numeric, "STORE", store)
     monkeypatch.setattr(numeric, "commands", lambda: {"v0-rays": ["workspace", "volume", "--samples", "64", "--json", "--quiet"]})
-    monkeypatch.setattr(numeric, "v0_without_lower_joint_limit", lambda: {"fraction": 1.0, "error": 0.1})
+    monkeypatch.setattr(numeric, "v0_without_lower_joint_limit", lambda: {"fraction": 1.0, "error": 0.1})  # the real one: above
     assert numeric.main() == 0
     data = json.loads(store.read_text(encoding="utf-8"))
     assert data["results"]["v0-rays"]["command"] == "orthoglide workspace volume --samples 64 --json --quiet"
