@@ -64,11 +64,7 @@ PAPER_ITEMS: tuple[Item, ...] = (
 )
 
 # Claim ids owned by areas not merged yet. Remove an entry when its claims arrive (a test fails until then).
-EXPECTED_MISSING: dict[str, str] = {
-    "table2": "Table 2 (dextrous workspace volumes): the workspace-volume area computes them",
-    "fig3-volume": "Fig. 3's 97.2% of the sphere: the workspace-volume area computes the volume of W0",
-    "sec6-encoder-offset": "the encoder-offset remark of Section 6 needs the offset model, not in the record yet",
-}
+EXPECTED_MISSING: dict[str, str] = {}
 
 
 def covers(claim_id: str, item_id: str) -> bool:

@@ -92,7 +92,8 @@ def test_report_without_figures_has_summary_errata_and_one_row_per_claim(tmp_pat
         assert f"\n| {c['id']} | " in md
         if c["verdict"] == "erratum":
             assert f"### {c['id']}: " in errata
-    assert "not yet: Table 2 (dextrous workspace volumes)" in md
+    assert "not yet" not in md  # every paper item has a claim now (coverage.EXPECTED_MISSING is empty)
+    assert "table2" in md.split("## Errata")[0]  # Table 2 appears in the coverage index
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     checker = _Checker()
     checker.feed(page)
