@@ -36,7 +36,8 @@ def main() -> None:
     args = parser.parse_args()
     seconds = {name: wall(argv, args.runs) for name, argv in CASES.items()}
     base = seconds["import_numpy"]
-    result = {**{f"{k}_s": round(v, 4) for k, v in seconds.items()}, **{f"{k}_over_numpy": round(v / base, 2) for k, v in seconds.items() if k != "import_numpy"}}
+    result = {f"{k}_s": round(v, 4) for k, v in seconds.items()}
+    result |= {f"{k}_over_numpy": round(v / base, 2) for k, v in seconds.items() if k != "import_numpy"}
     print(json.dumps(result, indent=2) if args.json else "\n".join(f"{k:32s} {v}" for k, v in result.items()))
 
 
