@@ -268,6 +268,24 @@ def _claims_27() -> Iterator[Claim]:
     )
 
 
+def _explicit_curve_claim(id, title, printed_explicit, curve, explicit, domain, chi_ends, printed_ends, printed_mu, how) -> Claim:
+    """An explicit form of phi_QQ / phi_RQ: elimination of chi, end points, and the range of mu along the curve."""
+    check = check_equal(printed_explicit, explicit, domain)
+    ends = [tuple(sp.simplify(e.subs(chi, c)) for e in curve) for c in chi_ends]
+    mu_ends = [sp.limit(printed_mu[0], chi, c, "+" if c < 0 else "-") for c in chi_ends]
+    ends_ok = all(sp.simplify(a - b) == 0 for e, f in zip(ends, printed_ends) for a, b in zip(e, f))
+    return verdict_from(
+        id,
+        SECTION,
+        title,
+        printed_explicit,
+        explicit,
+        holds=check.equal and ends_ok and tuple(mu_ends) == printed_mu[1],
+        method=check.method,
+        evidence=f"elimination: {how}: {check.evidence}; end points at chi = {text(list(chi_ends))}: {text(ends)}; mu along the curve runs {text(mu_ends)}",
+    )
+
+
 def _curve_claims() -> Iterator[Claim]:
     lo_q, hi_q = qq_curve()
     c28a = compare(
@@ -280,23 +298,10 @@ def _curve_claims() -> Iterator[Claim]:
         domain={chi: (0, sp.Rational(1, 4))},
     )
     yield c28a
-    explicit = hi_q.subs(chi, chi_q().subs(r, rho_min)) ** 2
-    check = check_equal(printed.EQ28B, explicit, {rho_min: (sp.Rational(72, 100), sp.Rational(99, 100))})
-    ends = [(sp.simplify(lo_q.subs(chi, c)), sp.simplify(hi_q.subs(chi, c))) for c in printed.EQ28A[2]]
-    mu_ends = [sp.simplify(printed.EQ28_MU[0].subs(chi, c)) for c in printed.EQ28A[2]]
-    ends_ok = all(sp.simplify(a - b) == 0 for e, f in zip(ends, printed.EQ28_ENDS) for a, b in zip(e, f))
-    yield verdict_from(
-        "eq28b",
-        SECTION,
-        "phi_QQ in explicit form, rho_min in (sqrt(0.5), 1), end points and mu along it",
-        printed.EQ28B,
-        explicit,
-        holds=check.equal and ends_ok and tuple(mu_ends) == printed.EQ28_MU[1],
-        method=check.method,
-        evidence=(
-            f"elimination: chi = chi(Q-) as a function of rho_min substituted into rho_max(chi)^2 of (28a): {check.evidence}; "
-            f"end points at chi = 0, 1/4: {text(ends)}; mu_min = 1/(1+2chi) runs {text(mu_ends)}"
-        ),
+    yield _explicit_curve_claim(
+        "eq28b", "phi_QQ in explicit form, rho_min in (sqrt(0.5), 1), end points and mu along it", printed.EQ28B,
+        (lo_q, hi_q), hi_q.subs(chi, chi_q().subs(r, rho_min)) ** 2, {rho_min: (sp.Rational(72, 100), sp.Rational(99, 100))},
+        printed.EQ28A[2], printed.EQ28_ENDS, printed.EQ28_MU, "chi = chi(Q-) as a function of rho_min substituted into rho_max(chi)^2 of (28a)",
     )
     lo_r, hi_r = rq_curve()
     yield compare(
@@ -308,23 +313,11 @@ def _curve_claims() -> Iterator[Claim]:
         derivation="1/(1-chi(R-)) = 1/(1+2chi(Q+)) gives chi(R-) = -2chi(Q+); rho_R(chi), rho_Q(chi) from the poses",
         domain={chi: (-sp.Rational(1, 2), 0)},
     )
-    explicit = lo_r.subs(chi, chi_q().subs(r, rho_max)) ** 2
-    check = check_equal(printed.EQ30B, explicit, {rho_max: (sp.Rational(101, 100), sp.Rational(122, 100))})
-    ends = [(sp.simplify(lo_r.subs(chi, c)), sp.simplify(hi_r.subs(chi, c))) for c in reversed(printed.EQ30A[2])]
-    mu_ends = [sp.limit(printed.EQ30_MU[0], chi, c, "+" if c < 0 else "-") for c in reversed(printed.EQ30A[2])]
-    ends_ok = all(sp.simplify(a - b) == 0 for e, f in zip(ends, printed.EQ30_ENDS) for a, b in zip(e, f))
-    yield verdict_from(
-        "eq30b",
-        SECTION,
-        "phi_RQ in explicit form, rho_max in (1, sqrt(3/2)), end points and mu along it",
-        printed.EQ30B,
-        explicit,
-        holds=check.equal and ends_ok and tuple(mu_ends) == printed.EQ30_MU[1],
-        method=check.method,
-        evidence=(
-            f"elimination: chi = chi(Q+) as a function of rho_max substituted into rho_min(chi)^2 of (30a): {check.evidence}; "
-            f"end points at chi = 0, -1/2: {text(ends)}; mu_max = 1/(1+2chi) runs {text(mu_ends)}"
-        ),
+    yield _explicit_curve_claim(
+        "eq30b", "phi_RQ in explicit form, rho_max in (1, sqrt(3/2)), end points and mu along it", printed.EQ30B,
+        (lo_r, hi_r), lo_r.subs(chi, chi_q().subs(r, rho_max)) ** 2, {rho_max: (sp.Rational(101, 100), sp.Rational(122, 100))},
+        tuple(reversed(printed.EQ30A[2])), printed.EQ30_ENDS, printed.EQ30_MU,
+        "chi = chi(Q+) as a function of rho_max substituted into rho_min(chi)^2 of (30a)",
     )
     # (29): mu_max is attained at R- or Q+: compare the closed forms with a search along all symmetric curves
     rows, worst = [], 0.0

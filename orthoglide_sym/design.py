@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InfeasibleDesignError, InputError
 from .extremes import Box, extreme
 from .generated import critical_points as _cp
 from .generated import global_indices as _gi
@@ -133,7 +133,10 @@ def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
         return lo, hi
     if not spec.met(Box(1.0 - 1e-9, hi)):
         hi = bisect_monotone(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
-    return bisect_monotone(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9), hi
+    lo = bisect_monotone(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9)
+    if not spec.met(Box(lo, hi)):
+        raise InfeasibleDesignError(f"no joint limits found whose whole workspace meets {spec.describe()}")
+    return lo, hi
 
 
 # ------------------------------------------------------------------------------------------- designs
