@@ -34,6 +34,37 @@ def claims() -> Iterator[Claim]:
     yield _constants_claim(data["constants"])
     for kind in ("prop1", "corollary"):
         yield _box_claim(kind, data[kind])
+    yield _singularity_claim(data["singularity"])
+
+
+def _singularity_claim(reports: list[dict]) -> Claim:
+    """Table 4 / Section 6: W_rho of strategy 1 singular, regular under its software limit; strategies 2, 3 regular."""
+    state = {r["label"]: r for r in reports}
+    expected = {"strategy 1": False, "strategy 1, software limit": True, "strategy 2": True, "strategy 3": True}
+    holds = set(state) == set(expected) and all(state[k]["regular"] is v and (v or state[k]["singular_point"]) for k, v in expected.items())
+    def outcome(r: dict) -> str:
+        if r["regular"]:
+            return "regular"
+        if r["singular_point"]:
+            return "singular, G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")"
+        return "undecided"
+
+    rows = [f"{k}: {outcome(r)} ({r['boxes_processed']} boxes, {r['undecided']} undecided)" for k, r in state.items()]
+    return verdict_from(
+        "sec6-singularity-certified",
+        "6",
+        "The prototype's joint spaces: strategy 1 singular, singularity-free under its software limit; strategies 2, 3 singularity-free",
+        "Table 4: mu(W_rho) 'singularity' for #1, finite for #2, #3; the software limit rho_x + rho_y + rho_z <= 3 rho(Q+) removes the singularities",
+        "; ".join(rows),
+        holds=holds,
+        method="certified",
+        evidence=(
+            f"arb branch and bound ({RECORD}) over the unit joint boxes of mu = 1/2, widened by 1e-12: G = (sum rho^2 - 4)"
+            "(sum rho^-2) < 1 (the region R_L of eq. (4), where det J^-1 != 0) on every box, boxes beyond the software limit "
+            "dropped; a singular set is shown by a point of the set where a ball evaluation proves G > 1 (strategy 1: the corner "
+            "(rho_max, rho_max, rho_max))"
+        ),
+    )
 
 
 def _constants_claim(enclosures: dict[str, dict[str, str]]) -> Claim:

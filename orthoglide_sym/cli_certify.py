@@ -1,17 +1,19 @@
-"""`orthoglide certify` (issue 8): rigorous enclosures of the constants, Proposition 1 and the Corollary."""
+"""`orthoglide certify` (issue 8): rigorous enclosures of the constants, Proposition 1, the Corollary, and the
+prototype's joint-space singularity-freeness."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
 from . import certify
 from .errors import InputError
 
-WHAT = ("constants", "prop1", "corollary", "all")
+WHAT = ("constants", "prop1", "corollary", "singularity", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
 DEPTH = {"prop1": certify.MAX_DEPTH, "corollary": certify.MAX_DEPTH - 2}
 
@@ -37,6 +39,8 @@ def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.
         out["constants"] = {
             name: {**e.as_dict(), "width": f"{float(e.width):.3e}", "method": e.method} for name, e in certify.enclose_constants().items()
         }
+    if what in ("singularity", "all"):
+        out["singularity"] = [r.as_dict() for r in certify.prototype_singularity()]
     for kind in certify.KINDS:
         if what in (kind, "all"):
             report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=_bar(kind, quiet))
@@ -62,12 +66,15 @@ def cmd_certify(args: argparse.Namespace) -> None:
     lines = []
     for name, e in data.get("constants", {}).items():
         lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
+    for r in data.get("singularity", []):
+        verdict = "singularity-free (certified)" if r["regular"] else "singular: G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")" if r["singular_point"] else "undecided"
+        lines.append(f"{r['label']}: W_rho {verdict}; {r['boxes_processed']} boxes")
     lines += [r.summary() for r in reports]
     print("\n".join(lines))
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary")
+    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularity-freeness")
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -69,3 +69,23 @@ def test_cli_constants_json_shape(capsys):
 def test_cli_certify_errors_one_line_exit_2(argv):
     run = subprocess.run([sys.executable, "-m", "orthoglide_sym", *argv], capture_output=True, text=True, cwd=ROOT)
     assert run.returncode == 2 and run.stderr.count("\n") == 1 and run.stderr.startswith("orthoglide: error:")
+
+
+def test_singularity_certificates_match_the_record_and_the_design():
+    recorded = STORED["singularity"]
+    fresh = [r.as_dict() for r in certify.prototype_singularity()]
+    assert fresh == recorded
+    state = {r["label"]: r["regular"] for r in fresh}
+    assert state == {"strategy 1": False, "strategy 1, software limit": True, "strategy 2": True, "strategy 3": True}
+
+
+def test_singularity_certificate_finds_the_singular_set_left_by_the_software_limit_at_small_mu():
+    """At mu = 1/4 the limit rho_x + rho_y + rho_z <= 3 rho(Q+) does not clear strategy 1's W_rho (claim sec6-software-limit)."""
+    from orthoglide_sym.design import criterion, qaxis_limits, unit_limits
+
+    lo, hi, *_ = unit_limits(1, criterion(mu=0.25))
+    limit = Fraction(3 * qaxis_limits(transmission=0.25).rho_max)
+    report = certify.certify_singularity_free("mu 1/4", Fraction(lo), Fraction(hi), limit)
+    assert not report.regular and report.singular_point is not None
+    point = [Fraction(v) for v in report.singular_point]
+    assert sum(point) <= limit
