@@ -49,6 +49,14 @@ def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.
     return out, reports
 
 
+def _singularity_outcome(r: dict[str, Any]) -> str:
+    if r["regular"]:
+        return "singularity-free (certified)"
+    if r["singular_point"]:
+        return "singular: G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")"
+    return f"undecided ({r['undecided']} boxes at the smallest size)"
+
+
 def cmd_certify(args: argparse.Namespace) -> None:
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
@@ -67,8 +75,7 @@ def cmd_certify(args: argparse.Namespace) -> None:
     for name, e in data.get("constants", {}).items():
         lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
     for r in data.get("singularity", []):
-        verdict = "singularity-free (certified)" if r["regular"] else "singular: G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")" if r["singular_point"] else "undecided"
-        lines.append(f"{r['label']}: W_rho {verdict}; {r['boxes_processed']} boxes")
+        lines.append(f"{r['label']}: W_rho {_singularity_outcome(r)}; {r['boxes_processed']} boxes")
     lines += [r.summary() for r in reports]
     print("\n".join(lines))
 
