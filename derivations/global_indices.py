@@ -189,6 +189,16 @@ def claims() -> Iterator[Claim]:
     yield from _symmetric_claims()
 
 
+def _against_printed(printed_values: dict[str, str]) -> tuple[list[str], bool]:
+    """Each named constant against its printed rounding: (rows for the record, all agree)."""
+    rows, ok = [], True
+    for key, printed_value in printed_values.items():
+        value, meaning = constants()[key]
+        ok &= rounds_to(digits(value, 30), printed_value)
+        rows.append(f"{key} = {digits(value, 25)} (printed {printed_value}; {meaning})")
+    return rows, ok
+
+
 def _claims_27() -> Iterator[Claim]:
     # (a) which singular value is critical at Q-/Q+: on (0,1) resp. (1, sqrt(3/2))
     at_minus = sp.N((1 + 2 * chi_q()).subs(r, sp.Rational(1, 2))) > sp.N((1 - chi_q()).subs(r, sp.Rational(1, 2)))
@@ -246,13 +256,7 @@ def _claims_27() -> Iterator[Claim]:
             + f". Singular values at Q in chi: {text(cp.singular_values_in_chi('Q'))}"
         ),
     )
-    values = constants()
-    rows, ok = [], True
-    for key, printed_value in printed.EQ27_CONSTANTS.items():
-        value, meaning = values[key]
-        agree = rounds_to(digits(value, 30), printed_value)
-        ok &= agree
-        rows.append(f"{key} = {digits(value, 25)} (printed {printed_value}; {meaning})")
+    rows, ok = _against_printed(printed.EQ27_CONSTANTS)
     yield verdict_from(
         "eq27-constants",
         SECTION,
@@ -504,7 +508,6 @@ def _symmetric_claims() -> Iterator[Claim]:
         ),
         domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
     )
-    values = constants()
     yield compare(
         "eq36b",
         SECTION,
@@ -514,12 +517,7 @@ def _symmetric_claims() -> Iterator[Claim]:
         derivation="Q-: mu_min = 1/(1+2chi) >= mu gives chi <= (1/mu - 1)/2; R-: mu_max = 1/(1-chi) <= 1/mu gives chi <= 1 - mu",
         domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
     )
-    rows, ok = [], True
-    for key, printed_value in printed.MU_STAR.items():
-        value, meaning = values[key]
-        agree = rounds_to(digits(value, 30), printed_value)
-        ok &= agree
-        rows.append(f"{key} = {digits(value, 25)} (printed {printed_value}; {meaning})")
+    rows, ok = _against_printed(printed.MU_STAR)
     poly = mu_star_polynomial().as_expr()
     yield verdict_from(
         "mu-star",
