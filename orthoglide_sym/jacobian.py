@@ -1,4 +1,4 @@
-"""The Jacobian of eq. (5) at a tool point, and the velocity transmission factors of Section 4.3."""
+"""The Jacobian of eq. (5) at a tool point (the transmission factors are in `workspace`)."""
 
 from __future__ import annotations
 
@@ -33,10 +33,3 @@ def jacobian(p: Any, L: float = 1.0) -> Array:
         raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: J does not exist there")
     return np.asarray(_gen.jacobian(*args), dtype=float)
 
-
-def transmission_factors(p: Any, L: float = 1.0) -> Array:
-    """Velocity transmission factors (..., 3), ascending: the singular values of J (Section 4.3)."""
-    sigma = np.linalg.svd(inverse_jacobian(p, L), compute_uv=False)
-    if np.any(sigma[..., -1] <= SINGULAR_TOLERANCE):
-        raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
-    return 1.0 / sigma

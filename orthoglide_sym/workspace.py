@@ -94,8 +94,8 @@ def factors_from_pose(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz:
 def transmission_factors(p: Any, L: float = 1.0) -> Array:
     """Velocity transmission factors (..., 3), ascending, at tool points p (..., 3): the singular values of J.
 
-    Same values as `jacobian.transmission_factors` (numpy.linalg.svd of J^-1) to about 1e-10
-    relative or better, computed in closed form by generated/transmission.py, `CHUNK` points
+    The same values as numpy.linalg.svd of J^-1 to about 1e-10 relative or better (tests),
+    computed in closed form by generated/transmission.py, `CHUNK` points
     at a time (memory beyond the result is bounded). Branch s = (+1, +1, +1); raises
     OutsideWorkspaceError / SingularPoseError like `kinematics.inverse_kinematics`, and
     SingularPoseError on the parallel singularity det J^-1 = 0.

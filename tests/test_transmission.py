@@ -174,7 +174,8 @@ def test_root_formulas_are_exact_at_50_digits_on_both_routes():
 
 def test_transmission_factors_agrees_with_the_svd_path_on_arrays():
     p = np.random.default_rng(1).uniform(-0.5, 0.5, (2, 500, 3))
-    np.testing.assert_allclose(workspace.transmission_factors(p, 2.0), jacobian.transmission_factors(p, 2.0), rtol=1e-10)
+    svd = 1.0 / np.linalg.svd(jacobian.inverse_jacobian(p, 2.0), compute_uv=False)  # descending sigma: ascending factors
+    np.testing.assert_allclose(workspace.transmission_factors(p, 2.0), svd, rtol=1e-10)
 
 
 def test_transmission_factors_memory_is_bounded_by_the_chunk():
