@@ -32,6 +32,19 @@ from typing import Any
 
 from .errors import InputError, OrthoglideError
 from .generated import global_indices as _gi
+from .validate import callback, exact, integer, one_of
+
+__all__ = [
+    "enclose_constants",
+    "certify_transmission",
+    "certify_singularity_free",
+    "prototype_singularity",
+    "Enclosure",
+    "BoxReport",
+    "SingularityReport",
+    "FlintMissingError",
+    "KINDS",
+]
 
 PREC = 256  # bits for the constants (77 digits)
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
@@ -221,6 +234,7 @@ def enclose_constants() -> dict[str, Enclosure]:
 MU_RANGE = (Fraction(3, 10), Fraction(19, 20))
 MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 changes branch)
 MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
+MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
 
 
@@ -477,11 +491,19 @@ def certify_transmission(
     Boxes undecided at `max_depth` are tried with the bounds relaxed by (1 - EPSILON); those that
     still fail, and boxes whose centre violates the bounds (refuted), are listed.
     """
-    if kind not in KINDS:
-        raise InputError(f"unknown certificate {kind!r}; known: {', '.join(KINDS)}")
-    lo, hi = mu_range
+    one_of("kind", kind, KINDS)
+    if not isinstance(mu_range, (tuple, list)) or len(mu_range) != 2:
+        raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {mu_range!r}")
+    lo, hi = exact("mu_range[0]", mu_range[0]), exact("mu_range[1]", mu_range[1])
     if not 0 < lo < hi < 1:
-        raise InputError(f"the mu range must satisfy 0 < mu_min < mu_max < 1, got [{lo}, {hi}]")
+        raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{lo}, {hi}]")
+    mu_range = (lo, hi)
+    factor = exact("factor", factor)
+    if not 0 < factor * hi < 1:
+        raise InputError(f"factor must be positive with factor * mu_max < 1, got {factor}")
+    max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
+    cells = integer("cells", cells, 1, MAX_CELLS)
+    progress = callback("progress", progress)
     flint = _flint()
     old = flint.ctx.prec
     flint.ctx.prec = BOX_PREC
@@ -581,7 +603,19 @@ def _witness(box: tuple[tuple[Fraction, Fraction], ...], rho_sum_max: Fraction |
 
 
 def certify_singularity_free(label: str, rho_min: Fraction, rho_max: Fraction, rho_sum_max: Fraction | None = None) -> SingularityReport:
-    """Prove G < 1 on [rho_min, rho_max]^3 (with the optional sum limit), or exhibit a point of it with G > 1."""
+    """Prove G < 1 on [rho_min, rho_max]^3 (with the optional sum limit), or exhibit a point of it with G > 1.
+
+    0 < rho_min < rho_max <= 2 (unit joint limits, eq. 2); rho_sum_max, when given, is positive.
+    """
+    if not isinstance(label, str):
+        raise InputError(f"label must be a string, got {type(label).__name__}")
+    rho_min, rho_max = exact("rho_min", rho_min), exact("rho_max", rho_max)
+    if not 0 < rho_min < rho_max <= 2:
+        raise InputError(f"rho_min and rho_max must satisfy 0 < rho_min < rho_max <= 2 (eq. 2, L = 1), got [{rho_min}, {rho_max}]")
+    if rho_sum_max is not None:
+        rho_sum_max = exact("rho_sum_max", rho_sum_max)
+        if rho_sum_max <= 0:
+            raise InputError(f"rho_sum_max must be positive, got {rho_sum_max}")
     report = SingularityReport(label, rho_min, rho_max, rho_sum_max)
     stack: list[tuple[tuple[tuple[Fraction, Fraction], ...], int]] = [(((rho_min, rho_max),) * 3, 0)]
     while stack:

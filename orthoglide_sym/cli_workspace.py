@@ -9,18 +9,17 @@ from typing import Any
 from . import sensitivity, workspace
 from .cli_support import Parser, emit, number
 from .progress import bar
-from .validate import in_interval, positive
+from .validate import in_interval, integer, positive
 
 
 def samples(text: str) -> int:
-    """An integer >= 32, for argparse (int() only)."""
+    """An integer from MIN_SAMPLES to MAX_SAMPLES, for argparse (int() only)."""
     try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-    if value < 32:
-        raise argparse.ArgumentTypeError(f"expected at least 32 directions, got {value}")
-    return value
+        return integer("value", int(text), workspace.MIN_SAMPLES, workspace.MAX_SAMPLES)
+    except ValueError:  # InputError is one
+        raise argparse.ArgumentTypeError(
+            f"expected an integer from {workspace.MIN_SAMPLES} to {workspace.MAX_SAMPLES}, got {text!r}"
+        ) from None
 
 
 def cmd_volume(args: argparse.Namespace) -> None:

@@ -7,13 +7,15 @@ import mpmath
 from .errors import InputError
 from .generated import global_indices as _gen
 
+__all__ = ["value", "constants", "STORED_DIGITS"]
+
 STORED_DIGITS = len(_gen.mu_star) - 2  # '0.' + digits
 
 
 def value(name: str) -> mpmath.mpf:
     """The constant `name` as an mpmath number at the stored precision."""
     if name not in _gen.CONSTANTS:
-        raise InputError(f"unknown constant {name!r}; known: {', '.join(_gen.CONSTANTS)}")
+        raise InputError(f"name must be one of the constants {', '.join(_gen.CONSTANTS)}; got {name!r}")
     with mpmath.workdps(STORED_DIGITS + 5):
         return mpmath.mpf(getattr(_gen, name))
 

@@ -22,12 +22,13 @@ from .generated import critical_points as _cp
 from .generated import global_indices as _gi
 from .indices import is_singular
 from .qaxis import qaxis_limits
-from .validate import in_interval, positive
+from .validate import MAX_LENGTH, in_interval, integer, length
+
+__all__ = ["design", "criterion", "Design", "StrategyDesign", "Criterion", "STRATEGIES"]
 
 STRATEGIES = (1, 2, 3)
 BISECTION_STEPS = 40
 SPEC_TOLERANCE = 1e-9
-MAX_CUBE = 1e150
 
 
 @dataclass(frozen=True)
@@ -75,16 +76,25 @@ def criterion(*, mu: Any = None, mu_min: Any = None, mu_max: Any = None, manipul
     kinds = {"mu"} & given.keys(), {"mu_min", "mu_max"} & given.keys(), {"manipulability"} & given.keys(), {"condition"} & given.keys()
     if sum(bool(k) for k in kinds) != 1:
         raise InputError("give exactly one criterion: mu, mu_min with mu_max, manipulability, or condition" + (f" (got {', '.join(given)})" if given else ""))
+    spec = _checked_criterion(given)
+    try:
+        spec.qaxis()
+    except InputError:
+        raise InputError(f"{' and '.join(given)} too loose for double precision: Q+ or Q- rounds onto a singularity") from None
+    return spec
+
+
+def _checked_criterion(given: dict[str, Any]) -> Criterion:
     if "mu" in given:
-        m = in_interval("mu", mu, 0.0, 1.0)
+        m = in_interval("mu", given["mu"], 0.0, 1.0)
         return Criterion("transmission", m, 1.0 / m)
-    if kinds[1]:
-        if not {"mu_min", "mu_max"} <= given.keys():
-            raise InputError("mu_min and mu_max must be given together")
-        return Criterion("transmission", in_interval("mu_min", mu_min, 0.0, 1.0), in_interval("mu_max", mu_max, 1.0, np.inf))
     if "manipulability" in given:
-        return Criterion("manipulability", low=in_interval("manipulability", manipulability, 0.0, 1.0))
-    return Criterion("condition", high=in_interval("condition", condition, 1.0, np.inf))
+        return Criterion("manipulability", low=in_interval("manipulability", given["manipulability"], 0.0, 1.0))
+    if "condition" in given:
+        return Criterion("condition", high=in_interval("condition", given["condition"], 1.0, np.inf))
+    if given.keys() != {"mu_min", "mu_max"}:
+        raise InputError("mu_min and mu_max must be given together")
+    return Criterion("transmission", in_interval("mu_min", given["mu_min"], 0.0, 1.0), in_interval("mu_max", given["mu_max"], 1.0, np.inf))
 
 
 # ------------------------------------------------------------------------------------------- geometry
@@ -206,7 +216,13 @@ def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, fl
 
 def strategy_design(strategy: int, spec: Criterion, cube: float) -> StrategyDesign:
     rho_min, rho_max, p_min, p_max, sum_max = unit_limits(strategy, spec)
+    if not (p_min < p_max and rho_min < rho_max):
+        raise InfeasibleDesignError(
+            f"{spec.describe()} is too tight for double precision: strategy {strategy}'s unit cube has no edge"
+        )
     L = cube / (p_max - p_min)  # stage (ii): scale so that the cube edge is `cube`
+    if L > MAX_LENGTH:
+        raise InfeasibleDesignError(f"strategy {strategy} needs L = {L:g} for this cube, beyond {MAX_LENGTH:g}: take a smaller cube")
     joint = Box(rho_min, rho_max)
     singular = is_singular(joint)
     constrained = Box(rho_min, rho_max, rho_sum_max=sum_max) if sum_max is not None else None
@@ -232,11 +248,7 @@ def design(cube: Any, *, strategy: Any = None, **spec: Any) -> Design:
 
     `strategy` is 1, 2 or 3 (default: all three).
     """
-    c = positive("cube", cube)
-    if c > MAX_CUBE:
-        raise InputError(f"cube must be at most {MAX_CUBE:g} (the scaled lengths would overflow), got {c:g}")
-    if strategy is not None and strategy not in STRATEGIES:
-        raise InputError(f"strategy must be 1, 2 or 3, got {strategy!r}")
-    chosen = STRATEGIES if strategy is None else (strategy,)
+    c = length("cube", cube)
+    chosen = STRATEGIES if strategy is None else (integer("strategy", strategy, STRATEGIES[0], STRATEGIES[-1]),)
     s = criterion(**spec)
     return Design(c, s, tuple(strategy_design(k, s, c) for k in chosen))

@@ -1,5 +1,7 @@
 """Exceptions of the public API. All derive from OrthoglideError (a ValueError)."""
 
+__all__ = ["OrthoglideError", "InputError", "OutsideWorkspaceError", "SingularPoseError", "InfeasibleDesignError"]
+
 
 class OrthoglideError(ValueError):
     """Base class: the message names the offending argument and says what was expected."""

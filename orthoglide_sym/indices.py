@@ -20,10 +20,15 @@ from numpy.typing import NDArray
 from .errors import InputError
 from .extremes import Box, extreme
 from .generated import critical_points as _cp
-from .validate import positive, real
+from .validate import length, real
+
+__all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "RHO_MIN_FLOOR"]
 
 Array = NDArray[np.float64]
 SQRT_3_2 = float(np.sqrt(1.5))
+RHO_MIN_FLOOR = 1e-6
+"""Smallest rho_min / L: below it mu_min ~ sqrt(rho_min) and mu_max ~ 0.707 / rho_min (the serial
+degeneracy at rho = 0) are no longer resolved to 1e-6 by the search."""
 
 @dataclass(frozen=True)
 class GlobalIndices:
@@ -48,17 +53,17 @@ class GlobalIndices:
 
 
 def check_joint_limits(rho_min: Any, rho_max: Any, L: Any) -> tuple[float, float, float]:
-    """Validated (rho_min, rho_max, L): 0 < rho_min <= L <= rho_max <= 2L."""
-    L = positive("L", L)
+    """Validated (rho_min, rho_max, L): RHO_MIN_FLOOR L <= rho_min <= L <= rho_max <= 2L (eq. 2)."""
+    L = length("L", L)
     lo, hi = real("rho_min", rho_min), real("rho_max", rho_max)
-    if lo <= 0:
-        raise InputError(f"rho_min must be positive (eq. 2), got {lo:g}")
+    if lo < RHO_MIN_FLOOR * L:
+        raise InputError(f"rho_min must be at least {RHO_MIN_FLOOR:g} L = {RHO_MIN_FLOOR * L:g} (eq. 2 asks > 0), got {lo:g}")
     if hi > 2 * L:
         raise InputError(f"rho_max must be at most 2L = {2 * L:g} (eq. 2), got {hi:g}")
     if lo >= hi:
-        raise InputError(f"rho_min must be smaller than rho_max, got {lo:g} >= {hi:g}")
+        raise InputError(f"rho_min must be smaller than rho_max, got {lo} >= {hi}")
     if not lo <= L <= hi:
-        raise InputError(f"the joint range [{lo:g}, {hi:g}] must contain the isotropic value L = {L:g}")
+        raise InputError(f"rho_min <= L <= rho_max must hold (W_rho contains the isotropic point), got [{lo}, {hi}] and L = {L}")
     return lo, hi, L
 
 
@@ -98,8 +103,9 @@ def point_formula_indices(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
     """The paper's estimate: extremes over the points Q+-, R+-, S+- only (eqs. 17-26), unit joint limits.
 
     Exact for mu_max and for mu_min above rho_RQ; an over-estimate of mu_min below it (claim eq27).
+    Arrays broadcast; RHO_MIN_FLOOR <= rho_min <= 1 <= rho_max <= sqrt(3/2) (Q+ is singular beyond).
     """
-    lo, hi = np.broadcast_arrays(np.asarray(rho_min, dtype=float), np.asarray(rho_max, dtype=float))
+    lo, hi = _unit_limit_arrays(rho_min, rho_max)
     sigmas = [
         np.stack(np.broadcast_arrays(*f(r)), axis=-1)
         for f in (_cp.q_point_singular_values, _cp.r_point_singular_values, _cp.s_point_singular_values)
@@ -108,3 +114,20 @@ def point_formula_indices(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
     largest = np.max(np.stack([s.max(axis=-1) for s in sigmas]), axis=0)
     smallest = np.min(np.stack([s.min(axis=-1) for s in sigmas]), axis=0)
     return 1.0 / largest, 1.0 / smallest
+
+
+def _unit_limit_arrays(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
+    """Broadcast arrays of unit joint limits, checked like `check_joint_limits` with rho_max <= sqrt(3/2)."""
+    try:
+        lo, hi = np.broadcast_arrays(np.asarray(rho_min, dtype=float), np.asarray(rho_max, dtype=float))
+    except (TypeError, ValueError, OverflowError):
+        raise InputError("rho_min and rho_max must be numbers or arrays of numbers of broadcastable shapes") from None
+    for name, values, ok, expected in (
+        ("rho_min", lo, (lo >= RHO_MIN_FLOOR) & (lo <= 1), f"in [{RHO_MIN_FLOOR:g}, 1]"),
+        ("rho_max", hi, (hi >= 1) & (hi <= SQRT_3_2), "in [1, sqrt(3/2)]"),
+    ):
+        if not np.all(np.isfinite(values)):
+            raise InputError(f"{name} must be finite numbers")
+        if not np.all(ok):
+            raise InputError(f"{name} must lie {expected}, got {values[~ok].flat[0]:g}")
+    return lo, hi

@@ -12,10 +12,15 @@ from numpy.typing import NDArray
 
 from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import kinematics as _gen
-from .validate import positive, vectors
+from .validate import length, sign, vectors
+
+__all__ = ["inverse_kinematics", "direct_kinematics", "SINGULAR_TOLERANCE", "SMALLEST_JOINT"]
 
 SINGULAR_TOLERANCE = 1e-12
 """Relative size below which a radicand or discriminant counts as zero (a singular pose)."""
+
+SMALLEST_JOINT = 1e-50
+"""Smallest joint value, relative to L, for eq. (4): its fourth powers underflow below."""
 
 Array = NDArray[np.floating[Any]]
 
@@ -33,47 +38,58 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     their surfaces (a bar orthogonal to its axis: the serial singularity).
     """
     p = vectors("p", p)
-    L = positive("L", L)
-    if len(branch) != 3 or any(s not in (1, -1) for s in branch):
+    L = length("L", L)
+    branch = _branch(branch)
+    far = np.abs(p) > L  # outside every cylinder; also keeps p / L below finite
+    outside = np.any(far, axis=-1)
+    if not np.any(outside):
+        unit = p / L  # eq. (3) is homogeneous: solved at L = 1 and scaled, so no power of L can underflow or overflow
+        radicand = 1.0 - (np.sum(unit**2, axis=-1, keepdims=True) - unit**2)
+        outside = np.any(radicand < -SINGULAR_TOLERANCE, axis=-1)
+    if np.any(outside):
+        raise OutsideWorkspaceError(f"p = {_first(outside, p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics")
+    singular = np.any(radicand <= SINGULAR_TOLERANCE, axis=-1)
+    if np.any(singular):
+        raise SingularPoseError(f"p = {_first(singular, p)} is a serial singularity (a bar orthogonal to its prismatic axis)")
+    rho = _gen.inverse_kinematics(unit[..., 0], unit[..., 1], unit[..., 2], 1.0, *branch)
+    return L * np.stack(np.broadcast_arrays(*rho), axis=-1)
+
+
+def _branch(branch: Any) -> tuple[int, int, int]:
+    """Three signs +1/-1."""
+    try:
+        signs = tuple(sign("branch", s) for s in branch)
+    except (TypeError, InputError):
+        signs = ()
+    if len(signs) != 3:
         raise InputError(f"branch must be three signs +1/-1, got {branch!r}")
-    far = np.abs(p) > L  # outside every cylinder; also keeps the squares below from overflowing
-    if np.any(far):
-        raise OutsideWorkspaceError(f"p = {_first(np.any(far, axis=-1), p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics")
-    radicand = L**2 - (np.sum(p**2, axis=-1, keepdims=True) - p**2)
-    if np.any(radicand < -SINGULAR_TOLERANCE * L**2):
-        raise OutsideWorkspaceError(
-            f"p = {_first(np.any(radicand < 0, axis=-1), p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics"
-        )
-    if np.any(radicand <= SINGULAR_TOLERANCE * L**2):
-        raise SingularPoseError(
-            f"p = {_first(np.any(radicand <= SINGULAR_TOLERANCE * L**2, axis=-1), p)} is a serial singularity "
-            "(a bar orthogonal to its prismatic axis)"
-        )
-    rho = _gen.inverse_kinematics(p[..., 0], p[..., 1], p[..., 2], L, *branch)
-    return np.stack(np.broadcast_arrays(*rho), axis=-1)
+    return signs[0], signs[1], signs[2]
 
 
 def direct_kinematics(rho: Any, L: float = 1.0, mode: int = -1) -> Array:
     """Tool points p (..., 3) of the joint values rho (..., 3), eq. (4).
 
     `mode` is the assembly index m: -1 (the default) is the mode of the isotropic point,
-    below the plane through the joint centres. Raises OutsideWorkspaceError outside the
-    region R_L and SingularPoseError on its border (the parallel singularity).
+    below the plane through the joint centres. Joint values lie in [SMALLEST_JOINT L, 2L].
+    Raises OutsideWorkspaceError outside the region R_L and SingularPoseError on its border
+    (the parallel singularity).
     """
     rho = vectors("rho", rho)
-    L = positive("L", L)
-    if mode not in (1, -1):
-        raise InputError(f"mode must be +1 or -1, got {mode!r}")
+    L = length("L", L)
+    mode = sign("mode", mode)
     if np.any(rho <= 0):
         raise InputError(f"rho must be positive (eq. 2), got {_first(np.any(rho <= 0, axis=-1), rho)}")
     if np.any(rho > 2 * L):
         raise InputError(f"rho must be at most 2L = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
-    margin = _gen.direct_kinematics_margin(rho[..., 0], rho[..., 1], rho[..., 2], L)
+    if np.any(rho < SMALLEST_JOINT * L):
+        raise InputError(f"rho must be at least {SMALLEST_JOINT:g} L, got {_first(np.any(rho < SMALLEST_JOINT * L, axis=-1), rho)}")
+    unit = rho / L  # eq. (4) is homogeneous: solved at L = 1 and scaled, so no power of L can overflow
+    margin = _gen.direct_kinematics_margin(unit[..., 0], unit[..., 1], unit[..., 2], 1.0)
     if np.any(margin < -SINGULAR_TOLERANCE):
         raise OutsideWorkspaceError(
             f"rho = {_first(margin < 0, rho)} is outside the region R_L of L = {L:g}: no direct kinematics"
         )
     if np.any(margin <= SINGULAR_TOLERANCE):
         raise SingularPoseError(f"rho = {_first(margin <= SINGULAR_TOLERANCE, rho)} is a parallel singularity (B^2 = 4AC)")
-    p = _gen.direct_kinematics(rho[..., 0], rho[..., 1], rho[..., 2], L, mode)
-    return np.stack(np.broadcast_arrays(*p), axis=-1)
+    p = _gen.direct_kinematics(unit[..., 0], unit[..., 1], unit[..., 2], 1.0, mode)
+    return L * np.stack(np.broadcast_arrays(*p), axis=-1)

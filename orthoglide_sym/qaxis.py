@@ -16,7 +16,9 @@ from typing import Any
 from .errors import InputError
 from .generated import dexterity as _gen
 from .generated import jacobian as _gen_jacobian
-from .validate import in_interval, positive
+from .validate import in_interval, length
+
+__all__ = ["qaxis_limits", "qaxis_point", "QAxisLimits", "QAxisPoint"]
 
 
 @dataclass(frozen=True)
@@ -95,11 +97,13 @@ def qaxis_limits(
     factors in [mu, 1/mu], eq. 15), or `mu_min` in (0, 1) with `mu_max` > 1. Raises
     InputError naming the offending argument.
     """
-    L = positive("L", L)
-    criterion, bounds = _criterion(
-        {"manipulability": manipulability, "condition": condition, "transmission": transmission, "mu_min": mu_min, "mu_max": mu_max}
-    )
+    L = length("L", L)
+    given = {"manipulability": manipulability, "condition": condition, "transmission": transmission, "mu_min": mu_min, "mu_max": mu_max}
+    criterion, bounds = _criterion(given)
     chi1, chi2 = (float(c) for c in _CHI_RANGE[criterion](*bounds))
+    if not -0.5 < chi1 < 0 < chi2 < 1:
+        names = " and ".join(name for name, value in given.items() if value is not None)
+        raise InputError(f"{names} too loose for double precision: Q+ or Q- rounds onto a singularity (chi = -1/2 or 1)")
     return QAxisLimits(criterion, bounds, L, q_plus=qaxis_point(chi1, L), q_minus=qaxis_point(chi2, L))
 
 
@@ -124,7 +128,7 @@ def _criterion(given: dict[str, Any]) -> tuple[str, tuple[float, ...]]:
 def qaxis_point(chi: float, L: float = 1.0) -> QAxisPoint:
     """The Q-axis point of parameter chi in (-1/2, 1) with its indices (8), (13), (15)."""
     chi = in_interval("chi", chi, -0.5, 1)
-    L = positive("L", L)
+    L = length("L", L)
     factors = [float(f) for f in _gen.qaxis_transmission_factors(chi)]
     return QAxisPoint(
         chi=chi,

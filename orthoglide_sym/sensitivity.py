@@ -25,9 +25,11 @@ from .design import design
 from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
-from .kinematics import SINGULAR_TOLERANCE, Array
+from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
 from .validate import real
 from .workspace import factors_from_pose
+
+__all__ = ["prototype_design", "encoder_offset", "Design", "OffsetResult"]
 
 AXES = "xyz"
 GRID = 17
@@ -87,6 +89,8 @@ class OffsetResult:
 def _factors_at(commanded: Array, delta: Array) -> Array:
     """Factors (n, 3) at the actual poses of commanded points (L = 1) with joint offsets delta (3,)."""
     rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
+    if np.any((rho < SMALLEST_JOINT) | (rho > 2.0)):
+        raise OutsideWorkspaceError("the offset takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
     if np.any(_gk.direct_kinematics_margin(*rho.T, 1.0) <= SINGULAR_TOLERANCE):
         raise OutsideWorkspaceError("the offset takes the joints of the cube onto or beyond the parallel singularity")
     actual = np.stack(_gk.direct_kinematics(*rho.T, 1.0, -1), axis=-1)
@@ -118,8 +122,10 @@ def _extremum(values: Any, lo: float, hi: float) -> tuple[float, Array]:
 def encoder_offset(offset: float, joints: str = AXES, design: Design | None = None) -> OffsetResult:
     """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
     offset = real("offset", offset)
-    if not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
+    if not isinstance(joints, str) or not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
         raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
+    if design is not None and not isinstance(design, Design):
+        raise InputError(f"design must be a sensitivity.Design (see prototype_design), got {type(design).__name__}")
     design = prototype_design() if design is None else design
     delta = np.array([offset / design.L if a in joints else 0.0 for a in AXES])
     low, at_min = _extremum(lambda p: -_factors_at(p, delta)[:, 0], design.p_min, design.p_max)

@@ -39,12 +39,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import kinematics
-from .errors import InputError, SingularPoseError
+from .errors import SingularPoseError
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
 from .generated import transmission as _gt
 from .kinematics import SINGULAR_TOLERANCE, Array
-from .validate import in_interval, positive, vectors
+from .validate import callback, in_interval, integer, length, one_of, vectors
+
+__all__ = ["transmission_factors", "volume", "Volume", "METHODS", "DEFAULT_SAMPLES", "MIN_SAMPLES", "MAX_SAMPLES"]
 
 Mask = NDArray[np.bool_]
 
@@ -59,6 +61,9 @@ BISECTIONS = 32
 
 DEFAULT_SAMPLES = 8192
 """Directions of the default quadrature (2 n^2 with n = 64 Gauss-Legendre nodes)."""
+
+MIN_SAMPLES, MAX_SAMPLES = 32, 2 * 1024**2
+"""Accepted numbers of directions (n = 4 to 1024 Gauss-Legendre nodes; the nodes cost O(n^2) memory)."""
 
 METHODS = ("rays", "set")
 
@@ -101,12 +106,13 @@ def transmission_factors(p: Any, L: float = 1.0) -> Array:
     SingularPoseError on the parallel singularity det J^-1 = 0.
     """
     p = vectors("p", p)
-    L = positive("L", L)
+    L = length("L", L)
     flat = p.reshape(-1, 3)
     out = np.empty_like(flat)
     for start in range(0, len(flat), CHUNK):
         chunk = flat[start : start + CHUNK]
-        rho = kinematics.inverse_kinematics(chunk, L)
+        rho = kinematics.inverse_kinematics(chunk, L) / L  # the factors depend on p / L and rho / L only
+        chunk = chunk / L
         if np.any(np.abs(_gj.inverse_jacobian_det(*chunk.T, *rho.T)) <= SINGULAR_TOLERANCE):
             raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
         out[start : start + len(chunk)] = factors_at(chunk, rho)
@@ -262,10 +268,9 @@ def volume(
         None if mu_min is None else in_interval("mu_min", mu_min, 0.0, 1.0),
         None if mu_max is None else in_interval("mu_max", mu_max, 1.0, math.inf),
     )
-    if method not in METHODS:
-        raise InputError(f"method must be one of {', '.join(METHODS)}, got {method!r}")
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 32:
-        raise InputError(f"samples must be an integer >= 32, got {samples!r}")
+    one_of("method", method, METHODS)
+    samples = integer("samples", samples, MIN_SAMPLES, MAX_SAMPLES)
+    progress = callback("progress", progress)
     n = max(4, round(math.sqrt(samples / 2)))
     runs = ((n, SCAN), (n // 2, SCAN), (n, SCAN // 2))
     blocks = [math.ceil(2 * k * k / _block(scan)) for k, scan in runs]

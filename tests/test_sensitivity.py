@@ -49,7 +49,9 @@ def test_single_joint_offset_breaks_the_symmetry_but_not_the_corner_extremes():
         (lambda: sensitivity.encoder_offset(float("nan")), InputError, "offset must be finite"),
         (lambda: sensitivity.encoder_offset(5.0, "xq"), InputError, "joints must be distinct"),
         (lambda: sensitivity.encoder_offset(5.0, "xx"), InputError, "joints must be distinct"),
-        (lambda: sensitivity.encoder_offset(500.0), OutsideWorkspaceError, "parallel singularity"),
+        (lambda: sensitivity.encoder_offset(500.0), OutsideWorkspaceError, "outside their range"),
+        (lambda: sensitivity.encoder_offset(1e308), OutsideWorkspaceError, "outside their range"),  # overflowed eq. (4)
+        (lambda: sensitivity.encoder_offset(100.0), OutsideWorkspaceError, "parallel singularity"),
         (lambda: sensitivity.prototype_design(mu=1.5), InputError, "mu must lie in"),
     ],
 )
@@ -72,7 +74,8 @@ def test_cli_sensitivity_json(capsys):
         (["sensitivity", "--offset", "inf"], "finite number"),
         (["sensitivity", "--offset", "5", "--cube", "0"], "--cube must be positive"),
         (["sensitivity", "--offset", "5", "--mu", "2"], "--mu must lie in (0, 1)"),
-        (["sensitivity", "--offset", "400"], "parallel singularity"),
+        (["sensitivity", "--offset", "400"], "outside their range"),
+        (["sensitivity", "--offset", "100"], "parallel singularity"),
     ],
 )
 def test_cli_sensitivity_bad_input_is_one_line_and_exit_2(capsys, argv, words):
