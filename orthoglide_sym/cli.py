@@ -1,13 +1,15 @@
 """The `orthoglide` command (also `python -m orthoglide_sym`).
 
 Every failure is one line on stderr and exit status 2; numbers are parsed with float(),
-never evaluated.
+never evaluated. A reader that closes the output early (`orthoglide verify | head -1`) ends the
+command quietly with status 1, as Python's documentation recommends for a broken pipe.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -107,4 +109,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except OrthoglideError as exc:
         print(f"orthoglide: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so that the exit-time flush is silent too
+        return 1
     return 0

@@ -7,11 +7,12 @@ import argparse
 import json
 import sys
 from fractions import Fraction
-from pathlib import Path
 from typing import Any
 
 from . import certify
+from .cli_support import output_file
 from .errors import InputError
+from .report import write_atomic
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
@@ -60,9 +61,13 @@ def _singularity_outcome(r: dict[str, Any]) -> str:
 def cmd_certify(args: argparse.Namespace) -> None:
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
+    target = None if args.record is None else output_file("--record", args.record)
     data, reports = record(args.what, args.quiet)
-    if args.record is not None:
-        Path(args.record).write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8", newline="\n")
+    if target is not None:
+        try:
+            write_atomic(target, json.dumps(data, indent=2) + "\n")
+        except OSError as exc:
+            raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
     if args.json:
         if args.what == "constants":
             print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))

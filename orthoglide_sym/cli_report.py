@@ -7,6 +7,7 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+from .cli_support import output_folder
 from .errors import InputError
 from .figure_data import CAPTIONS
 from .report import write_report
@@ -22,16 +23,6 @@ def _figures() -> ModuleType:
     return figures
 
 
-def _folder(text: str, sub: str | None = None) -> Path:
-    """The output folder (created if need be); InputError naming --out when it cannot be written."""
-    path = Path(text) / sub if sub else Path(text)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"--out: cannot create the folder {str(path)!r}: {exc.strerror}") from None
-    return path
-
-
 def _draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
     figures = _figures()
     try:
@@ -42,15 +33,15 @@ def _draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
 
 
 def cmd_figures(args: argparse.Namespace) -> None:
-    for path in _draw(_folder(args.out), args.only, args.draft):
+    for path in _draw(output_folder("--out", args.out), args.only, args.draft):
         print(path)
 
 
 def cmd_report(args: argparse.Namespace) -> None:
-    out = _folder(args.out)
+    out = output_folder("--out", args.out)
     names: list[str] = []
     if not args.no_figures:
-        names = sorted({p.stem for p in _draw(_folder(args.out, "figures"), None, args.draft)}, key=list(CAPTIONS).index)
+        names = sorted({p.stem for p in _draw(output_folder("--out", args.out, "figures"), None, args.draft)}, key=list(CAPTIONS).index)
     try:
         paths = write_report(out, names)
     except OSError as exc:

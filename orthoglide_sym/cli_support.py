@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Any, NoReturn
 
-from .errors import OrthoglideError
+from .errors import InputError, OrthoglideError
 from .validate import real
 
 
@@ -43,3 +45,28 @@ def sign(text: str) -> int:
     if text in ("-", "-1"):
         return -1
     raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
+
+
+def output_folder(option: str, text: str, sub: str | None = None) -> Path:
+    """The folder `text` (/ `sub`), created if need be; InputError naming `option` when it cannot be written."""
+    if not text.strip():
+        raise InputError(f"{option} must name a folder, got {text!r}")
+    path = Path(text) / sub if sub else Path(text)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=path).close()
+    except OSError as exc:
+        raise InputError(f"{option}: cannot write to the folder {str(path)!r}: {exc.strerror or exc}") from None
+    return path
+
+
+def output_file(option: str, text: str) -> Path:
+    """The file `text`, checked writable before any work (its folder must exist); InputError naming `option`."""
+    path = Path(text)
+    try:
+        if not text.strip() or path.is_dir():
+            raise InputError(f"{option} must name a file, got {text!r}")
+        tempfile.TemporaryFile(dir=path.parent).close()
+    except OSError as exc:
+        raise InputError(f"{option}: cannot write to the folder of {text!r}: {exc.strerror or exc}") from None
+    return path
