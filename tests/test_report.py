@@ -123,8 +123,8 @@ def test_figures_only_writes_one_figure(tmp_path, capsys):
 @pytest.mark.parametrize(
     "argv, words",
     [
-        (["figures", "--out", "{file}/sub"], "--out: cannot create the folder"),
-        (["report", "--out", "{file}", "--no-figures"], "--out: cannot create the folder"),
+        (["figures", "--out", "{file}/sub"], "--out: cannot write to the folder"),
+        (["report", "--out", "{file}", "--no-figures"], "--out: cannot write to the folder"),
         (["figures", "--out", "{dir}", "--only", "fig99"], "argument --only: invalid choice"),
         (["report"], "--out"),
     ],
