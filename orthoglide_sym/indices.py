@@ -82,10 +82,16 @@ def global_indices(rho_min: Any, rho_max: Any, L: Any = 1.0) -> GlobalIndices:
         mu_max=None if high is None else high.value,
         critical_min=low.kind,
         critical_max=None if high is None else high.kind,
-        where_min=tuple(v * L for v in low.where),
-        where_max=None if high is None else tuple(v * L for v in high.where),
+        where_min=_joint_values(low.where, L, lo, hi),
+        where_max=None if high is None else _joint_values(high.where, L, lo, hi),
         singular=singular,
     )
+
+
+def _joint_values(unit: tuple[float, ...], L: float, lo: float, hi: float) -> tuple[float, float, float]:
+    """Unit joint values scaled by L, kept inside [lo, hi] (the product may round one ulp out)."""
+    a, b, c = (min(max(v * L, lo), hi) for v in unit)
+    return a, b, c
 
 
 def is_singular(box: Box) -> bool:

@@ -40,7 +40,7 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     p = vectors("p", p)
     L = length("L", L)
     branch = _branch(branch)
-    far = np.abs(p) > L  # outside every cylinder; also keeps p / L below finite
+    far = np.abs(p) > L * (1 + SINGULAR_TOLERANCE)  # outside every cylinder; also keeps p / L below finite
     outside = np.any(far, axis=-1)
     if not np.any(outside):
         unit = p / L  # eq. (3) is homogeneous: solved at L = 1 and scaled, so no power of L can underflow or overflow

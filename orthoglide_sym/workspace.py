@@ -133,7 +133,7 @@ def factors_at(points: Array, rho: Array | None = None) -> Array:
             joints = _gk.inverse_kinematics(*chunk.T, 1.0, 1, 1, 1) if rho is None else rho[start : start + CHUNK].T
             args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *joints))
             out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
-    return out
+    return np.sort(out, axis=-1)  # where two factors coincide (the Q-axis) rounding may swap them
 
 
 def _in_w0(points: Array) -> Mask:
