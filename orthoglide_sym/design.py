@@ -21,7 +21,7 @@ from .extremes import Box, extreme
 from .generated import critical_points as _cp
 from .generated import global_indices as _gi
 from .indices import is_singular
-from .qaxis import qaxis_limits
+from .qaxis import TOO_LOOSE, qaxis_limits
 from .validate import MAX_LENGTH, in_interval, integer, length
 
 __all__ = ["design", "criterion", "Design", "StrategyDesign", "Criterion", "STRATEGIES"]
@@ -38,6 +38,7 @@ class Criterion:
     index: str  # "transmission", "manipulability" or "condition"
     low: float | None = None
     high: float | None = None
+    names: str = ""  # the arguments of `criterion` that gave it, for messages
 
     @property
     def symmetric(self) -> bool:
@@ -80,21 +81,22 @@ def criterion(*, mu: Any = None, mu_min: Any = None, mu_max: Any = None, manipul
     try:
         spec.qaxis()
     except InputError:
-        raise InputError(f"{' and '.join(given)} too loose for double precision: Q+ or Q- rounds onto a singularity") from None
+        raise InputError(f"{' and '.join(given)} {TOO_LOOSE}") from None
     return spec
 
 
 def _checked_criterion(given: dict[str, Any]) -> Criterion:
     if "mu" in given:
         m = in_interval("mu", given["mu"], 0.0, 1.0)
-        return Criterion("transmission", m, 1.0 / m)
+        return Criterion("transmission", m, 1.0 / m, "mu")
     if "manipulability" in given:
         return Criterion("manipulability", low=in_interval("manipulability", given["manipulability"], 0.0, 1.0))
     if "condition" in given:
         return Criterion("condition", high=in_interval("condition", given["condition"], 1.0, np.inf))
     if given.keys() != {"mu_min", "mu_max"}:
         raise InputError("mu_min and mu_max must be given together")
-    return Criterion("transmission", in_interval("mu_min", given["mu_min"], 0.0, 1.0), in_interval("mu_max", given["mu_max"], 1.0, np.inf))
+    low, high = in_interval("mu_min", given["mu_min"], 0.0, 1.0), in_interval("mu_max", given["mu_max"], 1.0, np.inf)
+    return Criterion("transmission", low, high, "mu_min and mu_max")
 
 
 # ------------------------------------------------------------------------------------------- geometry
@@ -145,7 +147,7 @@ def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
         hi = bisect_monotone(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
     lo = bisect_monotone(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9)
     if not spec.met(Box(lo, hi)):
-        raise InfeasibleDesignError(f"no joint limits found whose whole workspace meets {spec.describe()}")
+        raise InfeasibleDesignError(f"{spec.names or spec.index}: no joint limits found whose whole workspace meets {spec.describe()}")
     return lo, hi
 
 
@@ -218,7 +220,7 @@ def strategy_design(strategy: int, spec: Criterion, cube: float) -> StrategyDesi
     rho_min, rho_max, p_min, p_max, sum_max = unit_limits(strategy, spec)
     if not (p_min < p_max and rho_min < rho_max):
         raise InfeasibleDesignError(
-            f"{spec.describe()} is too tight for double precision: strategy {strategy}'s unit cube has no edge"
+            f"{spec.names or spec.index} too tight for double precision ({spec.describe()}): strategy {strategy}'s unit cube has no edge"
         )
     L = cube / (p_max - p_min)  # stage (ii): scale so that the cube edge is `cube`
     if L > MAX_LENGTH:

@@ -74,6 +74,8 @@ class QAxisLimits:
                 "q_plus": asdict(self.q_plus), "q_minus": asdict(self.q_minus)}
 
 
+TOO_LOOSE = "too loose for double precision: Q+ or Q- rounds onto a singularity (chi = -1/2 or 1)"
+
 _CHI_RANGE = {
     "manipulability": _gen.chi_range_from_manipulability,  # eq. (10), corrected chi2
     "condition": _gen.chi_range_from_condition,  # eq. (13)
@@ -101,9 +103,8 @@ def qaxis_limits(
     given = {"manipulability": manipulability, "condition": condition, "transmission": transmission, "mu_min": mu_min, "mu_max": mu_max}
     criterion, bounds = _criterion(given)
     chi1, chi2 = (float(c) for c in _CHI_RANGE[criterion](*bounds))
-    if not -0.5 < chi1 < 0 < chi2 < 1:
-        names = " and ".join(name for name, value in given.items() if value is not None)
-        raise InputError(f"{names} too loose for double precision: Q+ or Q- rounds onto a singularity (chi = -1/2 or 1)")
+    if not (-0.5 < chi1 and chi2 < 1):  # also NaN, from a subnormal bound
+        raise InputError(f"{' and '.join(name for name, value in given.items() if value is not None)} {TOO_LOOSE}")
     return QAxisLimits(criterion, bounds, L, q_plus=qaxis_point(chi1, L), q_minus=qaxis_point(chi2, L))
 
 

@@ -126,6 +126,13 @@ def test_public_names_exist_and_raise_documented_types():
     assert exceptions and all(issubclass(c, OrthoglideError) and issubclass(c, ValueError) for c in exceptions)
 
 
+@pytest.mark.parametrize("spec, named", [({"mu": 1 - 2**-53}, "mu"), ({"mu_min": 1 - 2**-53, "mu_max": 1 + 2**-52}, "mu_min and mu_max")])
+def test_bounds_too_tight_for_double_precision_name_the_argument(spec, named):
+    """Strategy 3's cube has no edge in double precision (found: a ZeroDivisionError, then a message not naming mu)."""
+    with pytest.raises(errors.InfeasibleDesignError, match=f"^{named} too tight"):
+        design.design(200.0, strategy=3, **spec)
+
+
 criteria = st.dictionaries(st.sampled_from(["mu", "mu_min", "mu_max", "manipulability", "condition"]), hostile, max_size=3)
 
 
