@@ -10,9 +10,9 @@ from fractions import Fraction
 from typing import Any
 
 from . import certify
+from .atomic import write_atomic
 from .cli_support import output_file
 from .errors import InputError
-from .report import write_atomic
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run

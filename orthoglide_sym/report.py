@@ -10,12 +10,11 @@ from __future__ import annotations
 
 import base64
 import html
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 from . import claims as record
+from .atomic import write_atomic
 from .coverage import EXPECTED_MISSING, coverage, missing
 from .figure_data import CAPTIONS
 
@@ -28,26 +27,6 @@ SECTIONS = {
     "6": "Numerical examples",
 }
 MATHJAX = "https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-chtml.js"
-
-
-def write_atomic(path: Path, data: str | bytes) -> None:
-    """Write `path` whole or not at all (temporary file in the same folder, then rename)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 would otherwise stick
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def _section(claim: dict[str, Any]) -> str:
