@@ -277,8 +277,7 @@ def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
 
 
 def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
-    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None where a w_i
-    may vanish (a serial singularity, or an enclosure too wide to exclude one: the box is then undecided).
+    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None on a serial singularity.
 
     Rows of J^-1 are (p - rho_i e_i)/(p_i - rho_i) (eq. 1): 1 on the diagonal, -p_j/w_i off it, so
     M_ii = 1/w_i^2 and M_ij = -p_i/w_j - p_j/w_i + p_k^2/(w_i w_j).
@@ -288,14 +287,12 @@ def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
     if not all(_value(v) > 0 for v in w2):
         return None
     w = [v.sqrt() for v in w2]
-    products = {(i, j): w[i] * w[j] for i in range(3) for j in range(i + 1, 3)}
-    if not all(_value(v) > 0 for v in products.values()):  # a product of positive balls may not be one
-        return None
     m = [[None] * 3 for _ in range(3)]
     for i in range(3):
         m[i][i] = 1 / w2[i]
-    for (i, j), wij in products.items():
-        m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[3 - i - j] / wij
+        for j in range(i + 1, 3):
+            k = 3 - i - j
+            m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[k] / (w[i] * w[j])
     return m
 
 
@@ -416,7 +413,10 @@ def _evaluate(kind: str, box: Box, factor: Fraction, branch: str) -> str:
         return "?"
     centre = (mlo + mhi) / 2
     at_centre = _minors_at(kind, _ball(centre, centre), t, f, branch)
-    slopes = _minors_at(kind, flint.arb_series([mu, 1], prec=2), t, f, branch)
+    try:
+        slopes = _minors_at(kind, flint.arb_series([mu, 1], prec=2), t, f, branch)
+    except ValueError:  # flint: a series denominator whose enclosure holds 0 (wide boxes, found at small mu)
+        return "?"
     if at_centre is None or slopes is None:
         return "?"
     h = _ball(-(mhi - mlo) / 2, (mhi - mlo) / 2)

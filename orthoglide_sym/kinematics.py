@@ -40,7 +40,7 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     p = vectors("p", p)
     L = length("L", L)
     branch = _branch(branch)
-    far = np.abs(p) > L * (1 + SINGULAR_TOLERANCE)  # outside every cylinder; also keeps p / L below finite
+    far = np.abs(p) > L * (1 + SINGULAR_TOLERANCE)  # outside every cylinder; also keeps p / L finite below
     outside = np.any(far, axis=-1)
     if not np.any(outside):
         unit = p / L  # eq. (3) is homogeneous: solved at L = 1 and scaled, so no power of L can underflow or overflow
@@ -87,7 +87,7 @@ def direct_kinematics(rho: Any, L: float = 1.0, mode: int = -1) -> Array:
     margin = _gen.direct_kinematics_margin(unit[..., 0], unit[..., 1], unit[..., 2], 1.0)
     if np.any(margin < -SINGULAR_TOLERANCE):
         raise OutsideWorkspaceError(
-            f"rho = {_first(margin < 0, rho)} is outside the region R_L of L = {L:g}: no direct kinematics"
+            f"rho = {_first(margin < -SINGULAR_TOLERANCE, rho)} is outside the region R_L of L = {L:g}: no direct kinematics"
         )
     if np.any(margin <= SINGULAR_TOLERANCE):
         raise SingularPoseError(f"rho = {_first(margin <= SINGULAR_TOLERANCE, rho)} is a parallel singularity (B^2 = 4AC)")

@@ -104,7 +104,8 @@ def check_call(f, argument, value):
 @example(value=1e-300)  # rho = 1e-300 in eq. (4): 1/rho^2 overflowed; rho_min = 1e-300: garbage indices
 @example(value=5.643803094122362e102)  # jacobian(L = 5.6e102): rho^3 overflowed in J
 @example(value=1e-309)  # qaxis_limits(transmission = 1e-309): 1/mu = inf, NaN in the message
-@example(value=[0.0625, 0.125])  # certify_transmission(mu_range): a ball product w_i w_j holding 0 crashed arb division
+@example(value=[0.0625, 0.125])  # certify_transmission(mu_range): a series denominator holding 0 crashed arb division
+@example(value=[0.0078125, 0.03125])  # the same in 1 / mu^2
 def test_hostile_argument(f, argument, value):
     check_call(f, argument, value)
 
