@@ -93,7 +93,7 @@ def check_call(f, argument, value):
 
 
 @pytest.mark.parametrize("f, argument", CASES, ids=[f"{f.__module__.split('.')[-1]}.{f.__name__}-{a}" for f, a in CASES])
-@settings(max_examples=max(1, settings.default.max_examples // 5))  # 54 cases: a fifth of the profile's budget each
+@settings(max_examples=max(1, settings.default.max_examples // 5))  # a fifth of the budget per (function, argument)
 @given(value=hostile)
 @example(value=10**400)  # float() of a huge int raised OverflowError
 @example(value=1e308)  # L = 1e308: L**2 overflowed in eq. (3)
