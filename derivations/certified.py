@@ -1,4 +1,4 @@
-"""Claims proved by rigorous enclosure (issue 8), read from the checked-in derivations/certificates.json.
+"""Claims proved by rigorous enclosure, read from the checked-in derivations/certificates.json.
 
 The certificates are computed by python-flint's arb ball arithmetic in the runtime
 (`orthoglide certify --record derivations/certificates.json`, about 30 s); the derivations only

@@ -1,8 +1,14 @@
-"""Printing derived SymPy expressions as vectorised numpy (or mpmath) Python functions.
+"""Printing derived SymPy expressions as Python functions: vectorised numpy, mpmath, or python-flint arb.
 
 Each function is laid out as in SymForce's generated code: the docstring copied from
 the derivation (with its equation number), then `# Intermediate terms (n)` holding the
 common subexpressions, then `# Output terms`.
+
+The arb backend is for proofs: every number is printed exactly (a rational p/q becomes
+flint.arb(p)/q, sqrt(2) becomes flint.arb(2).sqrt()), a float in an expression is refused, and so is a
+Piecewise (a branch taken on a ball comparison would not be rigorous). The functions it prints take
+arb balls, or arb power series (flint.arb_series, for derivatives) where they use only the field
+operations, integer powers and square roots; a matrix output is returned as a tuple of rows.
 """
 
 from __future__ import annotations
@@ -11,7 +17,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
-from sympy.printing.pycode import MpmathPrinter
+from sympy.printing.precedence import PRECEDENCE
+from sympy.printing.pycode import MpmathPrinter, PythonCodePrinter
 
 Output = sp.Expr | tuple[sp.Expr, ...] | sp.MatrixBase
 
@@ -36,7 +43,7 @@ class Module:
     doc: str
     functions: tuple[Function, ...] = ()
     constants: tuple[tuple[str, str, str], ...] = field(default=())  # (name, value, comment)
-    backend: str = "numpy"  # or "mpmath"
+    backend: str = "numpy"  # or "mpmath", or "arb"
 
 
 class _NumPy(NumPyPrinter):
@@ -57,9 +64,73 @@ class _NumPy(NumPyPrinter):
         return self._nested("numpy.minimum", expr.args)
 
 
+class _Arb(PythonCodePrinter):
+    """Exact constants and arb methods: a rigorous enclosure when the arguments are arb balls."""
+
+    _methods = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "asin", "acos": "acos", "atan": "atan", "exp": "exp", "log": "log"}
+
+    def _print_Integer(self, expr: sp.Integer) -> str:
+        return str(expr.p)
+
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"flint.arb({expr.p})/{expr.q}"
+
+    def _print_Float(self, expr: sp.Float) -> str:
+        raise ValueError(f"the arb backend prints exact numbers only, got the float {expr}")
+
+    def _print_Pi(self, expr: sp.Expr) -> str:
+        return "flint.arb.pi()"
+
+    def _print_Piecewise(self, expr: sp.Expr) -> str:
+        raise ValueError("the arb backend does not print Piecewise: a branch on a ball comparison is not rigorous")
+
+    def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
+        base, exponent = expr.as_base_exp()
+        b = self.parenthesize(base, PRECEDENCE["Pow"]) if not base.is_Number else f"flint.arb({self._print(base)})"
+        if exponent.is_Integer:
+            if exponent == -1:
+                return f"1/{b}"
+            return f"{b}**{exponent.p}" if exponent > 0 else f"1/{b}**{-exponent.p}"
+        if exponent.is_Rational and exponent.q == 2:
+            root = f"{b}.sqrt()"
+            power = abs(exponent.p)
+            body = root if power == 1 else f"{root}**{power}"
+            return body if exponent > 0 else f"1/{body}"
+        raise ValueError(f"the arb backend prints integer and half-integer powers only, got {expr}")
+
+    def _print_Abs(self, expr: sp.Expr) -> str:
+        return f"abs({self._print(expr.args[0])})"
+
+    def _nested(self, method: str, args: tuple[sp.Expr, ...]) -> str:
+        first, *rest = args
+        return self._print(first) if not rest else f"({self._print(first)}).{method}({self._nested(method, tuple(rest))})"
+
+    def _print_Max(self, expr: sp.Expr) -> str:
+        return self._nested("max", expr.args)
+
+    def _print_Min(self, expr: sp.Expr) -> str:
+        return self._nested("min", expr.args)
+
+    def _print_atan2(self, expr: sp.Expr) -> str:
+        y, x = expr.args
+        return f"flint.arb.atan2({self._print(y)}, {self._print(x)})"
+
+    def _print_Function(self, expr: sp.Expr) -> str:
+        name = type(expr).__name__
+        if name in self._methods:
+            return f"({self._print(expr.args[0])}).{self._methods[name]}()"
+        raise ValueError(f"the arb backend has no method for {name}")
+
+    for _name in _methods:
+        locals()[f"_print_{_name}"] = _print_Function
+    del _name
+
+
 def _printer(backend: str):
     if backend == "mpmath":
         return MpmathPrinter({"fully_qualified_modules": True})
+    if backend == "arb":
+        return _Arb({"fully_qualified_modules": True})
     return _NumPy({"fully_qualified_modules": True})
 
 
@@ -82,7 +153,13 @@ def render_function(fn: Function, backend: str = "numpy") -> str:
         lines.append(f"    {sym} = {printer.doprint(expr)}")
     lines.append("")
     lines.append("    # Output terms")
-    if is_matrix:
+    if is_matrix and backend == "arb":
+        rows, cols = outputs.shape
+        lines.append("    return (")
+        for i in range(rows):
+            lines.append("        (" + ", ".join(printer.doprint(e) for e in reduced[i * cols : (i + 1) * cols]) + ("," if cols == 1 else "") + "),")
+        lines.append("    )")
+    elif is_matrix:
         rows, cols = outputs.shape
         shape_of = ", ".join(names)
         lines.append(f"    _out = numpy.empty(numpy.broadcast({shape_of}).shape + ({rows}, {cols}))")
@@ -108,7 +185,7 @@ def header(source: str, sympy_version: str) -> str:
 
 
 def render_module(module: Module) -> str:
-    imports = "import mpmath\n" if module.backend == "mpmath" else "import numpy\n"
+    imports = {"mpmath": "import mpmath\n", "arb": "import flint\n"}.get(module.backend, "import numpy\n")
     parts = [header(module.source, sp.__version__), '"""' + module.doc.strip() + '\n"""\n', imports]
     for name, value, comment in module.constants:
         parts.append(f"\n# {comment}\n{name} = {value}\n")

@@ -284,7 +284,7 @@ def _sec6_claim(results: dict[str, Any], head: tuple[str, str, str], paper: str)
     labels = [f"{mm} mm {end}" for mm in printed.SEC6_OFFSET_MU_CUBE for end in ("min", "max")]
     design = runs[5]["design"]
     corners = {round(v / design["L"], 9) for r in runs.values() for v in (*r["at_min"], *r["at_max"])}
-    on_q_axis = corners <= {round(design["p_min"], 9), round(design["p_max"], 9)} and all(
+    on_q_axis = corners <= {round(design["p_min"] / design["L"], 9), round(design["p_max"] / design["L"], 9)} and all(
         len({round(v, 9) for v in r[key]}) == 1 for r in runs.values() for key in ("at_min", "at_max")
     )
     model = runs[5]["model"]
@@ -303,10 +303,10 @@ def _sec6_claim(results: dict[str, Any], head: tuple[str, str, str], paper: str)
             f"not: {', '.join(lab for lab, hit in zip(labels, ok) if not hit) or 'none'}. "
             + ("Its extremes sit at the cube's corners Q- and Q+ on the Q-axis. " if on_q_axis else "")
             + (
-                f"Its smallest factor rises above the design's {design['mu']:g} (which stays a valid lower bound, "
+                f"Its smallest factor rises above the design's {float(printed.SEC6_MU):g} (which stays a valid lower bound, "
                 "not the range): the offset moves Q- away from its critical value while it moves Q+ towards the flat "
                 "singularity. "
-                if all(r["mu_cube"][0] > design["mu"] for r in runs.values())
+                if all(r["mu_cube"][0] > float(printed.SEC6_MU) for r in runs.values())
                 else ""
             )
             + "Commands: "

@@ -2,8 +2,8 @@
 propositions, the Corollary and the numbers printed in Sections 5-6, each with the claims that check it.
 
 A claim covers an item when its id is one of the item's ids or extends one with a suffix
-(`eq4` is covered by `eq4-region`; `eq2` is not covered by `eq20`). Items owned by areas not merged
-yet are listed, with the reason, in EXPECTED_MISSING: the one place to edit when they arrive.
+(`eq4` is covered by `eq4-region`; `eq2` is not covered by `eq20`). Every item must be covered
+(`missing` lists the ones that are not; the tests require it to be empty).
 """
 
 from __future__ import annotations
@@ -63,10 +63,6 @@ PAPER_ITEMS: tuple[Item, ...] = (
     *NUMBERS,
 )
 
-# Claim ids owned by areas not merged yet. Remove an entry when its claims arrive (a test fails until then).
-EXPECTED_MISSING: dict[str, str] = {}
-
-
 def covers(claim_id: str, item_id: str) -> bool:
     return claim_id == item_id or claim_id.startswith(item_id + "-")
 
@@ -78,5 +74,5 @@ def coverage(claims: list[dict[str, Any]]) -> list[tuple[Item, list[str]]]:
 
 
 def missing(claims: list[dict[str, Any]]) -> list[Item]:
-    """Items without a claim that EXPECTED_MISSING does not excuse."""
-    return [item for item, found in coverage(claims) if not found and not set(item.ids) <= EXPECTED_MISSING.keys()]
+    """Items without a claim."""
+    return [item for item, found in coverage(claims) if not found]

@@ -16,13 +16,15 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InfeasibleDesignError, InputError
+from . import criteria
+from .criteria import Criterion
+from .errors import InfeasibleDesignError
 from .extremes import Box, extreme
 from .generated import critical_points as _cp
 from .generated import global_indices as _gi
 from .indices import is_singular
-from .qaxis import TOO_LOOSE, qaxis_limits
-from .validate import MAX_LENGTH, in_interval, integer, length
+from .qaxis import limits_for
+from .validate import MAX_LENGTH, integer, length
 
 __all__ = ["design", "criterion", "Design", "StrategyDesign", "Criterion", "STRATEGIES"]
 
@@ -31,72 +33,23 @@ BISECTION_STEPS = 40
 SPEC_TOLERANCE = 1e-9
 
 
-@dataclass(frozen=True)
-class Criterion:
-    """A dexterity specification: transmission bounds [low, high], w >= D, or cond <= K."""
-
-    index: str  # "transmission", "manipulability" or "condition"
-    low: float | None = None
-    high: float | None = None
-    names: str = ""  # the arguments of `criterion` that gave it, for messages
-
-    @property
-    def symmetric(self) -> bool:
-        """Symmetric transmission bounds [mu, 1/mu] (eq. 35), for which (36) is closed-form."""
-        return self.index == "transmission" and self.low is not None and self.high is not None and abs(self.low * self.high - 1) < 1e-15
-
-    def qaxis(self) -> Any:
-        if self.index == "transmission":
-            return qaxis_limits(mu_min=self.low, mu_max=self.high)
-        if self.index == "manipulability":
-            return qaxis_limits(manipulability=self.low)
-        return qaxis_limits(condition=self.high)
-
-    def met(self, box: Box) -> bool:
-        """Does the whole box (W_rho or W_p) meet the specification?"""
-        if box.coordinates == "joint" and is_singular(box):
-            return False
-        ok = True
-        if self.low is not None:
-            ok &= extreme(box, self.index, "min").value >= self.low * (1 - SPEC_TOLERANCE)
-        if ok and self.high is not None:
-            ok &= extreme(box, self.index, "max").value <= self.high * (1 + SPEC_TOLERANCE)
-        return bool(ok)
-
-    def describe(self) -> str:
-        if self.index == "transmission":
-            return f"transmission factors in [{self.low:g}, {self.high:g}]"
-        if self.index == "manipulability":
-            return f"manipulability >= {self.low:g}"
-        return f"condition number <= {self.high:g}"
+def meets(spec: Criterion, box: Box) -> bool:
+    """Does the whole box (W_rho or W_p) meet the specification?"""
+    if box.coordinates == "joint" and is_singular(box):
+        return False
+    ok = True
+    if spec.low is not None:
+        ok &= extreme(box, spec.index, "min").value >= spec.low * (1 - SPEC_TOLERANCE)
+    if ok and spec.high is not None:
+        ok &= extreme(box, spec.index, "max").value <= spec.high * (1 + SPEC_TOLERANCE)
+    return bool(ok)
 
 
-def criterion(*, mu: Any = None, mu_min: Any = None, mu_max: Any = None, manipulability: Any = None, condition: Any = None) -> Criterion:
-    """Exactly one specification: mu (symmetric [mu, 1/mu]), mu_min with mu_max, manipulability or condition."""
-    given = {k: v for k, v in dict(mu=mu, mu_min=mu_min, mu_max=mu_max, manipulability=manipulability, condition=condition).items() if v is not None}
-    kinds = {"mu"} & given.keys(), {"mu_min", "mu_max"} & given.keys(), {"manipulability"} & given.keys(), {"condition"} & given.keys()
-    if sum(bool(k) for k in kinds) != 1:
-        raise InputError("give exactly one criterion: mu, mu_min with mu_max, manipulability, or condition" + (f" (got {', '.join(given)})" if given else ""))
-    spec = _checked_criterion(given)
-    try:
-        spec.qaxis()
-    except InputError:
-        raise InputError(f"{' and '.join(given)} {TOO_LOOSE}") from None
+def criterion(**given: Any) -> Criterion:
+    """Exactly one specification (`criteria.criterion`), checked to leave a Q-axis segment in double precision."""
+    spec = criteria.criterion(**given)
+    limits_for(spec)
     return spec
-
-
-def _checked_criterion(given: dict[str, Any]) -> Criterion:
-    if "mu" in given:
-        m = in_interval("mu", given["mu"], 0.0, 1.0)
-        return Criterion("transmission", m, 1.0 / m, "mu")
-    if "manipulability" in given:
-        return Criterion("manipulability", low=in_interval("manipulability", given["manipulability"], 0.0, 1.0))
-    if "condition" in given:
-        return Criterion("condition", high=in_interval("condition", given["condition"], 1.0, np.inf))
-    if given.keys() != {"mu_min", "mu_max"}:
-        raise InputError("mu_min and mu_max must be given together")
-    low, high = in_interval("mu_min", given["mu_min"], 0.0, 1.0), in_interval("mu_max", given["mu_max"], 1.0, np.inf)
-    return Criterion("transmission", low, high, "mu_min and mu_max")
 
 
 # ------------------------------------------------------------------------------------------- geometry
@@ -141,12 +94,12 @@ def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
     bounds this reproduces eq. (36), checked in the tests.
     """
     lo, hi = q.rho_min, q.rho_max
-    if spec.met(Box(lo, hi)):
+    if meets(spec, Box(lo, hi)):
         return lo, hi
-    if not spec.met(Box(1.0 - 1e-9, hi)):
-        hi = bisect_monotone(lambda h: spec.met(Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
-    lo = bisect_monotone(lambda r: spec.met(Box(r, hi)), lo, 1.0 - 1e-9)
-    if not spec.met(Box(lo, hi)):
+    if not meets(spec, Box(1.0 - 1e-9, hi)):
+        hi = bisect_monotone(lambda h: meets(spec, Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
+    lo = bisect_monotone(lambda r: meets(spec, Box(r, hi)), lo, 1.0 - 1e-9)
+    if not meets(spec, Box(lo, hi)):
         raise InfeasibleDesignError(f"{spec.names or spec.index}: no joint limits found whose whole workspace meets {spec.describe()}")
     return lo, hi
 
@@ -194,14 +147,14 @@ def _range(box: Box, index: str = "transmission") -> tuple[float, float]:
 
 def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, float, float | None]:
     """(rho_min, rho_max, p_min, p_max, rho_sum_max) of the unit manipulator, Table 3."""
-    q = spec.qaxis()
+    q = limits_for(spec)
     if strategy == 1:
         # cube with vertices Q+, Q-; joint limits widened to contain it, eq. (39)
         p_min, p_max = q.p_min, q.p_max
         rho_min, rho_max = cube_joint_range(p_min, p_max)
         # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+); it removes the singularities only
         # for mu above ~0.2929 (tests): below, no limit on the joint sum helps and none is reported
-        sum_max = 3.0 * q.rho_max
+        sum_max: float | None = 3.0 * q.rho_max
         if not is_singular(Box(rho_min, rho_max)) or is_singular(Box(rho_min, rho_max, rho_sum_max=sum_max)):
             sum_max = None
         return rho_min, rho_max, p_min, p_max, sum_max

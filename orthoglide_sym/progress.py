@@ -1,4 +1,4 @@
-"""A one-line progress bar on stderr for long computations (off when stderr is not a terminal)."""
+"""The one progress bar of the command line: a line on stderr for long computations (off when stderr is not a terminal)."""
 
 from __future__ import annotations
 
@@ -9,20 +9,21 @@ WIDTH = 30
 
 
 class Bar:
-    """Callable as progress(done, total); draws `label [#####.....]  50%` in place, and a newline at the end."""
+    """Callable as progress(done, total[, detail]); draws `label [#####.....]  50%  detail` in place, a newline at the end."""
 
     def __init__(self, label: str, stream: TextIO | None = None) -> None:
         self.label = label
         self.stream = stream if stream is not None else sys.stderr
-        self.shown = -1
+        self.shown: tuple[int, str] | None = None
 
-    def __call__(self, done: int, total: int) -> None:
-        percent = 100 * done // max(total, 1)
-        if percent == self.shown:
+    def __call__(self, done: float, total: float, detail: str = "") -> None:
+        fraction = min(max(done / total, 0.0), 1.0) if total > 0 else 1.0
+        percent = int(100 * fraction)
+        if (percent, detail) == self.shown:
             return
-        self.shown = percent
-        filled = WIDTH * done // max(total, 1)
-        self.stream.write(f"\r{self.label} [{'#' * filled}{'.' * (WIDTH - filled)}] {percent:3d}%")
+        self.shown = (percent, detail)
+        filled = int(WIDTH * fraction)
+        self.stream.write(f"\r{self.label} [{'#' * filled}{'.' * (WIDTH - filled)}] {percent:3d}%" + (f"  {detail}" if detail else ""))
         if done >= total:
             self.stream.write("\n")
         self.stream.flush()

@@ -1,18 +1,18 @@
 """The Q-axis technique of Section 4: joint limits from one dexterity bound along the bisector.
 
-Exactly one criterion is given: a lower bound on the manipulability (10), an upper bound on
-the condition number (12), or bounds on the velocity transmission factor (15), symmetric
-[mu, 1/mu] or general [mu_min, mu_max]. The admissible chi form [chi1, chi2] (chi1 < 0 < chi2);
+Exactly one criterion is given (`criteria`): a lower bound on the manipulability (10), an upper
+bound on the condition number (12), or bounds on the velocity transmission factor (15),
+symmetric [mu, 1/mu] or general [mu_min, mu_max]. The admissible chi form [chi1, chi2] (chi1 < 0 < chi2);
 its ends are the points Q+ (chi1: rho_max, p_max) and Q- (chi2: rho_min, p_min), since
 rho(chi) and p(chi) decrease (Section 3.2).
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from .criteria import Criterion, criterion
 from .errors import InputError
 from .generated import dexterity as _gen
 from .generated import jacobian as _gen_jacobian
@@ -85,45 +85,32 @@ _CHI_RANGE = {
 
 def qaxis_limits(
     *,
+    mu: Any = None,
+    mu_min: Any = None,
+    mu_max: Any = None,
     manipulability: Any = None,
     condition: Any = None,
     transmission: Any = None,
-    mu_min: Any = None,
-    mu_max: Any = None,
     L: Any = 1.0,
 ) -> QAxisLimits:
     """Joint limits [rho_min, rho_max] and Cartesian limits [p_min, p_max] on the Q-axis (Section 4).
 
-    Give exactly one criterion: `manipulability` = Delta in (0, 1) (w >= Delta, eq. 10),
-    `condition` = delta > 1 (cond <= delta, eq. 12), `transmission` = mu in (0, 1) (the
-    factors in [mu, 1/mu], eq. 15), or `mu_min` in (0, 1) with `mu_max` > 1. Raises
-    InputError naming the offending argument.
+    Give exactly one criterion (`criteria.criterion`): `mu` (or `transmission`) in (0, 1) (the factors in
+    [mu, 1/mu], eq. 15), `mu_min` in (0, 1) with `mu_max` > 1, `manipulability` = Delta in (0, 1)
+    (w >= Delta, eq. 10), or `condition` = delta > 1 (cond <= delta, eq. 12). Raises InputError naming
+    the offending argument.
     """
     L = length("L", L)
-    given = {"manipulability": manipulability, "condition": condition, "transmission": transmission, "mu_min": mu_min, "mu_max": mu_max}
-    criterion, bounds = _criterion(given)
-    chi1, chi2 = (float(c) for c in _CHI_RANGE[criterion](*bounds))
+    spec = criterion(mu=mu, mu_min=mu_min, mu_max=mu_max, manipulability=manipulability, condition=condition, transmission=transmission)
+    return limits_for(spec, L)
+
+
+def limits_for(spec: Criterion, L: float = 1.0) -> QAxisLimits:
+    """The Q-axis limits of a checked specification."""
+    chi1, chi2 = (float(c) for c in _CHI_RANGE[spec.index](*spec.bounds))
     if not (-0.5 < chi1 and chi2 < 1):  # also NaN, from a subnormal bound
-        raise InputError(f"{' and '.join(name for name, value in given.items() if value is not None)} {TOO_LOOSE}")
-    return QAxisLimits(criterion, bounds, L, q_plus=qaxis_point(chi1, L), q_minus=qaxis_point(chi2, L))
-
-
-def _criterion(given: dict[str, Any]) -> tuple[str, tuple[float, ...]]:
-    """The criterion and its checked bounds; InputError unless exactly one criterion is given."""
-    names = {name for name, value in given.items() if value is not None}
-    if names == {"manipulability"}:
-        return "manipulability", (in_interval("manipulability", given["manipulability"], 0, 1),)
-    if names == {"condition"}:
-        return "condition", (in_interval("condition", given["condition"], 1, math.inf),)
-    if names == {"transmission"}:
-        mu = in_interval("transmission", given["transmission"], 0, 1)
-        return "transmission", (mu, 1 / mu)
-    if names == {"mu_min", "mu_max"}:
-        return "transmission", (in_interval("mu_min", given["mu_min"], 0, 1), in_interval("mu_max", given["mu_max"], 1, math.inf))
-    listed = ", ".join(name for name in given if name in names) or "none"
-    raise InputError(
-        f"give exactly one criterion: manipulability, condition, transmission, or mu_min with mu_max (got {listed})"
-    )
+        raise InputError(f"{spec.names} {TOO_LOOSE}")
+    return QAxisLimits(spec.index, spec.bounds, L, q_plus=qaxis_point(chi1, L), q_minus=qaxis_point(chi2, L))
 
 
 def qaxis_point(chi: float, L: float = 1.0) -> QAxisPoint:

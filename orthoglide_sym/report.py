@@ -15,8 +15,8 @@ from typing import Any
 
 from . import claims as record
 from .atomic import write_atomic
-from .coverage import EXPECTED_MISSING, coverage, missing
-from .figure_data import CAPTIONS
+from .coverage import coverage, missing
+from .plotting.data import CAPTIONS
 
 PAPER = "Pashkevich, Wenger, Chablat: Design Strategies for the Geometric Synthesis of Orthoglide-type Mechanisms"
 SECTIONS = {
@@ -100,12 +100,10 @@ def _md_coverage(entries: list[dict[str, Any]]) -> list[str]:
     lines = ["## Coverage of the paper", "",
              f"{len(rows)} items (equations (1)-(39), Tables 1-4, the propositions, the Corollary, the numbers of "
              f"Sections 5-6): {sum(1 for _, found in rows if found)} have claims, "
-             f"{sum(1 for _, found in rows if not found) - len(absent)} await areas not merged yet (reasons below), "
-             f"{len(absent)} are missing" + (": " + ", ".join(i.label for i in absent) if absent else "") + ".", "",
+             f"{len(absent)} have none" + (": " + ", ".join(i.label for i in absent) if absent else "") + ".", "",
              "| item | claims |", "| --- | --- |"]
     for item, found in rows:
-        reason = "; ".join(EXPECTED_MISSING[i] for i in item.ids if i in EXPECTED_MISSING)
-        lines.append(f"| {_md_cell(item.label)} | {', '.join(found) if found else 'not yet: ' + reason} |")
+        lines.append(f"| {_md_cell(item.label)} | {', '.join(found) if found else 'none'} |")
     return lines
 
 
@@ -147,8 +145,7 @@ def page(figures: dict[str, bytes]) -> str:
     out.append(f"<h2>Coverage of the paper</h2><p>{len(rows)} items; {sum(1 for _, f in rows if f)} have claims.</p>"
                "<table><tr><th>item</th><th>claims</th></tr>")
     for item, found in rows:
-        reason = "; ".join(EXPECTED_MISSING[i] for i in item.ids if i in EXPECTED_MISSING)
-        out.append(f"<tr><td>{_h(item.label)}</td><td>{_h(', '.join(found)) if found else 'not yet: ' + _h(reason)}</td></tr>")
+        out.append(f"<tr><td>{_h(item.label)}</td><td>{_h(', '.join(found)) if found else 'none'}</td></tr>")
     out.append("</table><h2>Errata</h2>")
     for c in (c for c in entries if c["verdict"] == "erratum"):
         out.append(f'<h3 id="erratum-{_h(c["id"])}">{_h(c["id"])}: {_h(c["title"])}</h3><ul>'

@@ -16,12 +16,12 @@ The extremes are found on a grid over the cube refined by a pattern search (dete
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .design import design
+from .design import StrategyDesign, design
 from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
@@ -29,30 +29,16 @@ from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
 from .validate import real
 from .workspace import factors_from_pose
 
-__all__ = ["prototype_design", "encoder_offset", "Design", "OffsetResult"]
+__all__ = ["prototype_design", "encoder_offset", "OffsetResult"]
 
 AXES = "xyz"
 GRID = 17
 """Grid points per cube edge before the pattern search."""
 
 
-@dataclass(frozen=True)
-class Design:
-    """A design of Table 3: link length L (mm) and, normalised to L = 1, the cube and joint limits."""
-
-    cube: float  # edge of the cubic workspace, mm
-    mu: float  # transmission factors in [mu, 1/mu]
-    L: float
-    p_min: float
-    p_max: float
-    rho_min: float
-    rho_max: float
-
-
-def prototype_design(cube: float = 200.0, mu: float = 0.5) -> Design:
+def prototype_design(cube: float = 200.0, mu: float = 0.5) -> StrategyDesign:
     """Design strategy #1 of Table 3 for a `cube` mm cube with factors in [mu, 1/mu] (the prototype: 200 mm, 0.5)."""
-    s = design(cube, mu=mu, strategy=1).strategies[0]
-    return Design(cube, mu, s.L, s.p_min / s.L, s.p_max / s.L, s.rho_min / s.L, s.rho_max / s.L)
+    return design(cube, mu=mu, strategy=1).strategies[0]
 
 
 @dataclass(frozen=True)
@@ -62,7 +48,7 @@ class OffsetResult:
     mu_cube: tuple[float, float]
     at_min: tuple[float, float, float]  # commanded point (mm) of the smallest factor
     at_max: tuple[float, float, float]  # commanded point (mm) of the largest factor
-    design: Design
+    design: StrategyDesign  # lengths in mm, the unit of the cube
 
     def model(self) -> dict[str, str]:
         d = self.design
@@ -72,7 +58,7 @@ class OffsetResult:
             "controller": f"nominal geometry (L = {d.L:.1f} mm, encoder zeros); commands the cube through eq. (3)",
             "pose": "actual tool point by eq. (4), assembly mode m = -1",
             "factors": "singular values of J at the actual pose",
-            "set": f"the commanded cube [{d.p_min * d.L:.1f}, {d.p_max * d.L:.1f}]^3 mm",
+            "set": f"the commanded cube [{d.p_min:.1f}, {d.p_max:.1f}]^3 mm",
         }
 
     def as_dict(self) -> dict[str, Any]:
@@ -82,7 +68,7 @@ class OffsetResult:
             "mu_cube": list(self.mu_cube),
             "at_min": list(self.at_min),
             "at_max": list(self.at_max),
-            "design": asdict(self.design),
+            "design": self.design.as_dict(),
         }
 
 
@@ -119,17 +105,18 @@ def _extremum(values: Any, lo: float, hi: float) -> tuple[float, Array]:
     return best_score, best
 
 
-def encoder_offset(offset: float, joints: str = AXES, design: Design | None = None) -> OffsetResult:
+def encoder_offset(offset: float, joints: str = AXES, design: StrategyDesign | None = None) -> OffsetResult:
     """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
     offset = real("offset", offset)
     if not isinstance(joints, str) or not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
         raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
-    if design is not None and not isinstance(design, Design):
-        raise InputError(f"design must be a sensitivity.Design (see prototype_design), got {type(design).__name__}")
+    if design is not None and not isinstance(design, StrategyDesign):
+        raise InputError(f"design must be a design.StrategyDesign (see prototype_design), got {type(design).__name__}")
     design = prototype_design() if design is None else design
     delta = np.array([offset / design.L if a in joints else 0.0 for a in AXES])
-    low, at_min = _extremum(lambda p: -_factors_at(p, delta)[:, 0], design.p_min, design.p_max)
-    high, at_max = _extremum(lambda p: _factors_at(p, delta)[:, 2], design.p_min, design.p_max)
+    p_min, p_max = design.p_min / design.L, design.p_max / design.L
+    low, at_min = _extremum(lambda p: -_factors_at(p, delta)[:, 0], p_min, p_max)
+    high, at_max = _extremum(lambda p: _factors_at(p, delta)[:, 2], p_min, p_max)
     def mm(p: Array) -> tuple[float, float, float]:
         return (float(p[0]) * design.L, float(p[1]) * design.L, float(p[2]) * design.L)
 

@@ -35,7 +35,7 @@ def test_runtime_never_imports_sympy_or_derivations():
 
 def test_generated_code_imports_only_numeric_modules():
     for path in (ROOT / "generated").glob("*.py"):
-        assert _imports(path) <= {"numpy", "math", "mpmath"}, path
+        assert _imports(path) <= {"numpy", "math", "mpmath", "flint"}, path
 
 
 def test_derivations_never_import_the_runtime():

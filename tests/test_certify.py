@@ -1,4 +1,4 @@
-"""Proofs by enclosure (issue 8): the balls contain the constants, a wrong claim is not certified."""
+"""Proofs by enclosure: the balls contain the constants, a wrong claim is not certified."""
 
 import json
 import subprocess
@@ -9,7 +9,8 @@ from pathlib import Path
 import mpmath
 import pytest
 
-from orthoglide_sym import certify, cli_certify
+from orthoglide_sym import certify
+from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 from orthoglide_sym.constants import value
 
@@ -81,7 +82,8 @@ def test_singularity_certificates_match_the_record_and_the_design():
 
 def test_singularity_certificate_finds_the_singular_set_left_by_the_software_limit_at_small_mu():
     """At mu = 1/4 the limit rho_x + rho_y + rho_z <= 3 rho(Q+) does not clear strategy 1's W_rho (claim sec6-software-limit)."""
-    from orthoglide_sym.design import criterion, qaxis_limits, unit_limits
+    from orthoglide_sym.design import criterion, unit_limits
+    from orthoglide_sym.qaxis import qaxis_limits
 
     lo, hi, *_ = unit_limits(1, criterion(mu=0.25))
     limit = Fraction(3 * qaxis_limits(transmission=0.25).rho_max)

@@ -21,7 +21,7 @@ import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
-from orthoglide_sym import cli_certify
+from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 
 ROOT = os.geteuid() == 0  # chmod does not stop root from writing

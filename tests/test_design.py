@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from orthoglide_sym import design as dz
 from orthoglide_sym.cli import main
 from orthoglide_sym.errors import InputError
+from orthoglide_sym.qaxis import limits_for, qaxis_limits
 
 from . import bruteforce as bf
 
@@ -129,7 +130,7 @@ def test_the_software_limit_of_section6_stops_working_below_mu_0_2929():
     for mu, works in ((0.25, False), (0.29, False), (0.296, True), (0.5, True)):
         s = dz.design(1.0, mu=mu, strategy=1).strategies[0]
         u = _unit(s)
-        cut = bf.joint_box_extremes(u["rho_min"], u["rho_max"], rho_sum_max=3 * dz.qaxis_limits(transmission=mu).rho_max)
+        cut = bf.joint_box_extremes(u["rho_min"], u["rho_max"], rho_sum_max=3 * qaxis_limits(transmission=mu).rho_max)
         assert cut.singular is not works and (s.rho_sum_max is not None) is works, mu
 
 
@@ -168,7 +169,7 @@ def test_manipulability_and_condition_designs_checked_by_brute_force(spec, index
 def test_symmetric_bounds_by_bisection_reproduce_eq36():
     """The numeric strategy-3 search, fed symmetric bounds as a general pair, lands on the closed form (36)."""
     spec = dz.Criterion("transmission", 0.5, 2.0 * (1 + 1e-12))
-    lo, hi = dz.joint_space_limits(spec, spec.qaxis())
+    lo, hi = dz.joint_space_limits(spec, limits_for(spec))
     assert (lo, hi) == pytest.approx((0.4472136, 1.1785113), abs=1e-6)
 
 

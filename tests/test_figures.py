@@ -6,10 +6,10 @@ from orthoglide_sym.generated import dexterity as dex
 from orthoglide_sym.generated import global_indices as gi
 from orthoglide_sym.generated import jacobian as gj
 
-from orthoglide_sym import figure_data as fd
-from orthoglide_sym import figures
 from orthoglide_sym.constants import value
 from orthoglide_sym.indices import global_indices
+from orthoglide_sym.plotting import data as fd
+from orthoglide_sym.plotting import figures
 
 
 def test_fig3_q_axis_leaves_w0_at_the_flat_singularity_p2_and_the_sphere_at_p1():

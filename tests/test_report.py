@@ -9,7 +9,7 @@ import pytest
 
 from orthoglide_sym import claims, coverage
 from orthoglide_sym.cli import main
-from orthoglide_sym.figure_data import CAPTIONS
+from orthoglide_sym.plotting.data import CAPTIONS
 
 
 def test_every_numbered_equation_has_an_entry():
@@ -21,16 +21,8 @@ def test_every_numbered_equation_has_an_entry():
     assert numbers == set(range(1, 40))
 
 
-def test_every_paper_item_has_a_claim_or_an_excused_absence():
+def test_every_paper_item_has_a_claim():
     assert coverage.missing(claims.claims()) == []
-
-
-def test_expected_missing_lists_only_items_still_missing():
-    """When another area's claims arrive, this fails until its entry leaves EXPECTED_MISSING."""
-    ids = [c["id"] for c in claims.claims()]
-    for absent in coverage.EXPECTED_MISSING:
-        assert not any(coverage.covers(i, absent) for i in ids), f"{absent} is in the record now: remove it from EXPECTED_MISSING"
-        assert any(absent in item.ids for item in coverage.PAPER_ITEMS)
 
 
 def test_covers_matches_suffixes_but_not_longer_numbers():
@@ -92,7 +84,7 @@ def test_report_without_figures_has_summary_errata_and_one_row_per_claim(tmp_pat
         assert f"\n| {c['id']} | " in md
         if c["verdict"] == "erratum":
             assert f"### {c['id']}: " in errata
-    assert "not yet" not in md  # every paper item has a claim now (coverage.EXPECTED_MISSING is empty)
+    assert "| none |" not in md.split("## Errata")[0]  # every paper item has a claim
     assert "table2" in md.split("## Errata")[0]  # Table 2 appears in the coverage index
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     checker = _Checker()

@@ -14,8 +14,8 @@ from orthoglide_sym.errors import InputError, OutsideWorkspaceError
 def test_prototype_design_is_strategy_1_of_section_6():
     """Section 6: L = 310.6 mm, rho_min = 126.8 mm, rho_max = 383.8 mm; C-Space_0 p in [-0.4082, 0.2357]."""
     d = sensitivity.prototype_design()
-    assert (round(d.L, 1), round(d.rho_min * d.L, 1), round(d.rho_max * d.L, 1)) == (310.6, 126.8, 383.8)
-    assert (round(d.p_min, 4), round(d.p_max, 4)) == (-0.4082, 0.2357)
+    assert (round(d.L, 1), round(d.rho_min, 1), round(d.rho_max, 1)) == (310.6, 126.8, 383.8)
+    assert (round(d.p_min / d.L, 4), round(d.p_max / d.L, 4)) == (-0.4082, 0.2357)
 
 
 def test_no_offset_gives_the_design_bounds():
@@ -39,7 +39,7 @@ def test_single_joint_offset_breaks_the_symmetry_but_not_the_corner_extremes():
     result = sensitivity.encoder_offset(5.0, "x")
     d = result.design
     corners = {round(v / d.L, 9) for v in (*result.at_min, *result.at_max)}
-    assert corners <= {round(d.p_min, 9), round(d.p_max, 9)}
+    assert corners <= {round(d.p_min / d.L, 9), round(d.p_max / d.L, 9)}
     assert sensitivity.encoder_offset(5.0, "x").mu_cube[1] < sensitivity.encoder_offset(5.0, "xyz").mu_cube[1]
 
 

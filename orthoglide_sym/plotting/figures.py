@@ -19,9 +19,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 
-from . import figure_data as fd  # noqa: E402
-from .atomic import write_atomic  # noqa: E402
-from .constants import value  # noqa: E402
+from ..atomic import write_atomic  # noqa: E402
+from ..constants import value  # noqa: E402
+from . import data as fd  # noqa: E402
 
 FORMATS = ("png", "svg")
 

@@ -1,35 +1,22 @@
-"""`orthoglide certify` (issue 8): rigorous enclosures of the constants, Proposition 1, the Corollary, and the
+"""`orthoglide certify`: rigorous enclosures of the constants, Proposition 1, the Corollary, and the
 prototype's joint-space singularity-freeness."""
 
 from __future__ import annotations
 
 import argparse
 import json
-import sys
 from fractions import Fraction
 from typing import Any
 
-from . import certify
-from .atomic import write_atomic
-from .cli_support import output_file
-from .errors import InputError
+from .. import certify
+from ..atomic import write_atomic
+from ..errors import InputError
+from ..progress import bar
+from .support import output_file
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
 DEPTH = {"prop1": certify.MAX_DEPTH, "corollary": certify.MAX_DEPTH - 2}
-
-
-def _bar(label: str, quiet: bool) -> Any:
-    """A progress callback drawing a bar on stderr when it is a terminal (None otherwise or with --quiet)."""
-    if quiet or not sys.stderr.isatty():
-        return None
-
-    def draw(fraction: float, boxes: int) -> None:
-        filled = int(30 * fraction)
-        end = "\n" if fraction >= 1 else ""
-        print(f"\r{label:10s} [{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}%  {boxes} boxes", end=end, file=sys.stderr, flush=True)
-
-    return draw
 
 
 def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.BoxReport]]:
@@ -44,7 +31,7 @@ def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.
         out["singularity"] = [r.as_dict() for r in certify.prototype_singularity()]
     for kind in certify.KINDS:
         if what in (kind, "all"):
-            report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=_bar(kind, quiet))
+            report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=bar(kind, quiet))
             reports.append(report)
             out[kind] = report.as_dict()
     return out, reports
@@ -58,7 +45,7 @@ def _singularity_outcome(r: dict[str, Any]) -> str:
     return f"undecided ({r['undecided']} boxes at the smallest size)"
 
 
-def cmd_certify(args: argparse.Namespace) -> None:
+def run(args: argparse.Namespace) -> None:
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
     target = None if args.record is None else output_file("--record", args.record)
@@ -91,4 +78,4 @@ def register(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
-    p.set_defaults(run=cmd_certify)
+    p.set_defaults(run=run)

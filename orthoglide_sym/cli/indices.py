@@ -1,16 +1,15 @@
-"""`orthoglide indices` and `orthoglide constants` (Section 5.2)."""
+"""`orthoglide indices`: mu_min and mu_max over the joint-bounded workspace W_rho (Section 5.2)."""
 
 from __future__ import annotations
 
 import argparse
 from typing import Any
 
-from .cli_support import emit, fmt, number
-from .constants import constants
-from .indices import global_indices
+from ..indices import global_indices
+from .support import emit, fmt, number
 
 
-def cmd_indices(args: argparse.Namespace) -> None:
+def run(args: argparse.Namespace) -> None:
     g = global_indices(args.rho_min, args.rho_max, args.L)
     data = {
         "rho_min": g.rho_min,
@@ -33,28 +32,10 @@ def cmd_indices(args: argparse.Namespace) -> None:
     emit(args, data, "\n".join(lines))
 
 
-def cmd_constants(args: argparse.Namespace) -> None:
-    values = constants(args.digits)
-    width = max(map(len, values))
-    emit(args, dict(values), "\n".join(f"{k.ljust(width)}  {v}" for k, v in values.items()))
-
-
-def _digits(text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-
-
 def register(sub: Any) -> None:
     p = sub.add_parser("indices", help="mu_min and mu_max over the joint-bounded workspace W_rho (Section 5.2)")
     p.add_argument("--rho-min", type=number, required=True, help="lower joint limit")
     p.add_argument("--rho-max", type=number, required=True, help="upper joint limit")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=cmd_indices)
-
-    p = sub.add_parser("constants", help="the paper's named constants, from the derivations")
-    p.add_argument("--digits", type=_digits, default=30, help="significant digits, 1 to 60 (default 30)")
-    p.add_argument("--json", action="store_true")
-    p.set_defaults(run=cmd_constants)
+    p.set_defaults(run=run)

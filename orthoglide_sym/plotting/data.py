@@ -13,15 +13,15 @@ from functools import partial
 import numpy as np
 from numpy.typing import NDArray
 
-from .constants import value
-from .design import SPEC_TOLERANCE, bisect_monotone
-from .extremes import Box, extreme
-from .generated import dexterity as _dex
-from .generated import global_indices as _gi
-from .generated import jacobian as _gj
-from .generated import kinematics as _gk
-from .indices import point_formula_indices
-from .qaxis import qaxis_limits
+from ..constants import value
+from ..design import SPEC_TOLERANCE, bisect_monotone
+from ..extremes import Box, extreme
+from ..generated import dexterity as _dex
+from ..generated import global_indices as _gi
+from ..generated import jacobian as _gj
+from ..generated import kinematics as _gk
+from ..indices import point_formula_indices
+from ..qaxis import qaxis_limits
 
 Array = NDArray[np.float64]
 SQRT_3_2 = float(np.sqrt(1.5))

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from .cli_support import emit, number
-from .qaxis import QAxisLimits, QAxisPoint, qaxis_limits
+from ..qaxis import QAxisLimits, QAxisPoint, qaxis_limits
+from .support import emit, number
 
 _INDICES = (
     ("manipulability w (8)", "manipulability"),
@@ -38,7 +38,7 @@ def _text(limits: QAxisLimits) -> str:
     return "\n".join(lines)
 
 
-def cmd_qaxis(args: argparse.Namespace) -> None:
+def run(args: argparse.Namespace) -> None:
     limits = qaxis_limits(
         manipulability=args.manipulability,
         condition=args.condition,
@@ -60,4 +60,4 @@ def register(sub: Any) -> None:
     p.add_argument("--mu-max", type=number, metavar="B", help="with --mu-min: B > 1")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=cmd_qaxis)
+    p.set_defaults(run=run)

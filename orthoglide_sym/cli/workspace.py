@@ -1,4 +1,4 @@
-"""`orthoglide workspace volume` (Fig. 3, Table 2) and `orthoglide sensitivity` (Section 6)."""
+"""`orthoglide workspace volume`: V0 (Fig. 3) and the dextrous fractions of V0 (Table 2)."""
 
 from __future__ import annotations
 
@@ -6,10 +6,10 @@ import argparse
 import math
 from typing import Any
 
-from . import sensitivity, workspace
-from .cli_support import Parser, emit, number
-from .progress import bar
-from .validate import in_interval, integer, positive
+from .. import workspace
+from ..progress import bar
+from ..validate import in_interval, integer
+from .support import Parser, emit, number
 
 
 def samples(text: str) -> int:
@@ -22,7 +22,7 @@ def samples(text: str) -> int:
         ) from None
 
 
-def cmd_volume(args: argparse.Namespace) -> None:
+def run(args: argparse.Namespace) -> None:
     mu_min = None if args.mu_min is None else in_interval("--mu-min", args.mu_min, 0.0, 1.0)
     mu_max = None if args.mu_max is None else in_interval("--mu-max", args.mu_max, 1.0, math.inf)
     result = workspace.volume(mu_min, mu_max, args.method, args.samples, bar("volume", args.quiet))
@@ -39,20 +39,7 @@ def cmd_volume(args: argparse.Namespace) -> None:
     emit(args, result.as_dict(), text)
 
 
-def cmd_sensitivity(args: argparse.Namespace) -> None:
-    design = sensitivity.prototype_design(positive("--cube", args.cube), in_interval("--mu", args.mu, 0.0, 1.0))
-    result = sensitivity.encoder_offset(args.offset, args.joints, design)
-    low, high = result.mu_cube
-    text = (
-        f"encoder offset {result.offset:+g} mm on joint(s) {result.joints}: transmission factors over the "
-        f"commanded cube in [{low:.4f}, {high:.4f}]\n"
-        f"(design strategy #1, {design.cube:g} mm cube, mu = {design.mu:g}: L = {design.L:.1f} mm)"
-    )
-    emit(args, result.as_dict(), text)
-
-
 def register(sub: Any) -> None:
-    """workspace volume, sensitivity."""
     p = sub.add_parser("workspace", help="volumes of the singularity-free and dextrous workspaces (Fig. 3, Table 2)")
     inner = p.add_subparsers(dest="workspace_command", metavar="SUBCOMMAND", required=True, parser_class=Parser)
     v = inner.add_parser("volume", help="V0 as a fraction of the sphere, or a dextrous region as a fraction of V0")
@@ -62,12 +49,4 @@ def register(sub: Any) -> None:
     v.add_argument("--samples", type=samples, default=workspace.DEFAULT_SAMPLES, metavar="N", help="ray directions (default %(default)s)")
     v.add_argument("--json", action="store_true")
     v.add_argument("--quiet", action="store_true", help="no progress bar")
-    v.set_defaults(run=cmd_volume)
-
-    s = sub.add_parser("sensitivity", help="transmission factors over the cube with a joint encoder offset (Section 6)")
-    s.add_argument("--offset", type=number, required=True, metavar="MM", help="encoder offset in mm (signed)")
-    s.add_argument("--joints", default="xyz", help="offset joints, letters of xyz (default xyz)")
-    s.add_argument("--cube", type=number, default=200.0, metavar="MM", help="cube edge of the design (default 200)")
-    s.add_argument("--mu", type=number, default=0.5, help="design transmission-factor bound, factors in [mu, 1/mu] (default 0.5)")
-    s.add_argument("--json", action="store_true")
-    s.set_defaults(run=cmd_sensitivity)
+    v.set_defaults(run=run)

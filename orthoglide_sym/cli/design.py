@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from .cli_support import emit, number
-from .design import Design, design
+from ..design import Design, design
+from .support import emit, number
 
 
 def _strategy(text: str) -> int:
@@ -39,7 +39,7 @@ def table(d: Design) -> str:
     return "\n".join(lines)
 
 
-def cmd_design(args: argparse.Namespace) -> None:
+def run(args: argparse.Namespace) -> None:
     d = design(args.cube, strategy=args.strategy, mu=args.mu, mu_min=args.mu_min, mu_max=args.mu_max,
                manipulability=args.manipulability, condition=args.condition)
     data: dict[str, Any] = {"cube": d.cube}
@@ -61,4 +61,4 @@ def register(sub: Any) -> None:
     p.add_argument("--condition", type=number, help="upper bound K on the condition number (K > 1)")
     p.add_argument("--strategy", type=_strategy, help="1, 2 or 3 (default: all three)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=cmd_design)
+    p.set_defaults(run=run)

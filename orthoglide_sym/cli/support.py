@@ -9,8 +9,8 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, NoReturn
 
-from .errors import InputError, OrthoglideError
-from .validate import real
+from ..errors import InputError, OrthoglideError
+from ..validate import real
 
 
 class UsageError(Exception):

@@ -1,0 +1,29 @@
+"""`orthoglide constants`: the paper's named constants, from the derivations (Sections 5.2-5.3)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ..constants import constants
+from .support import emit
+
+
+def run(args: argparse.Namespace) -> None:
+    values = constants(args.digits)
+    width = max(map(len, values))
+    emit(args, dict(values), "\n".join(f"{k.ljust(width)}  {v}" for k, v in values.items()))
+
+
+def _digits(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("constants", help="the paper's named constants, from the derivations")
+    p.add_argument("--digits", type=_digits, default=30, help="significant digits, 1 to 60 (default 30)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=run)

@@ -1,0 +1,45 @@
+"""`orthoglide figures`: the paper's figures as PNG and SVG (the optional extra `figures`: matplotlib)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+from ..errors import InputError
+from ..plotting.data import CAPTIONS
+from .support import output_folder
+
+
+def _figures() -> ModuleType:
+    """The matplotlib part, imported only when figures are drawn."""
+    try:
+        from ..plotting import figures
+    except ImportError as exc:
+        raise InputError(f"drawing figures needs matplotlib ({exc}): pip install 'orthoglide-sym[figures]', "
+                         "or run report with --no-figures") from None
+    return figures
+
+
+def draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
+    """Draw the figures (or only `only`) into `folder`; the paths written."""
+    figures = _figures()
+    try:
+        written: list[Path] = figures.write_figures(folder, only, figures.DRAFT if draft else figures.FINE)
+        return written
+    except OSError as exc:
+        raise InputError(f"--out: cannot write to {str(folder)!r}: {exc.strerror}") from None
+
+
+def run(args: argparse.Namespace) -> None:
+    for path in draw(output_folder("--out", args.out), args.only, args.draft):
+        print(path)
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("figures", help="the paper's figures as PNG and SVG (needs the extra 'figures': matplotlib)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--only", choices=list(CAPTIONS), metavar="NAME", help=f"one figure: {', '.join(CAPTIONS)}")
+    p.add_argument("--draft", action="store_true", help="coarse, fast grids")
+    p.set_defaults(run=run)

@@ -1,0 +1,36 @@
+"""`orthoglide ik`: inverse kinematics, eq. (3)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+import numpy as np
+
+from .. import kinematics
+from ..validate import positive
+from .support import emit, fmt, number, sign
+
+
+def run(args: argparse.Namespace) -> None:
+    L = positive("--L", args.L)
+    p = np.array(args.point)
+    rho = kinematics.inverse_kinematics(p, L, tuple(args.branch))
+    within_limits = bool(np.all((rho > 0) & (rho <= 2 * L)))
+    inside_sphere = bool(np.dot(p, p) < L**2)
+    data = {"p": p.tolist(), "rho": rho.tolist(), "L": L, "branch": list(args.branch), "joint_limits_2": within_limits, "inside_sphere": inside_sphere}
+    text = (
+        f"rho = {fmt(rho)}  (L = {L:g}, branch s = {tuple(args.branch)})\n"
+        f"joint limits (2) 0 < rho <= 2L: {'met' if within_limits else 'violated'}; "
+        f"|p| < L: {'yes' if inside_sphere else 'no'}"
+    )
+    emit(args, data, text)
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("ik", help="inverse kinematics, eq. (3)")
+    p.add_argument("point", nargs=3, type=number, metavar="P", help="tool point: px py pz")
+    p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
+    p.add_argument("--branch", nargs=3, type=sign, default=[1, 1, 1], metavar="S", help="configuration indices, + or - (default + + +)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=run)
