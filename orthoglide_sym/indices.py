@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from .errors import InputError
 from .extremes import Box, extreme
 from .generated import critical_points as _cp
-from .validate import length, real
+from .validate import length, real, reals
 
 __all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "RHO_MIN_FLOOR"]
 
@@ -124,10 +124,11 @@ def point_formula_indices(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
 
 def _unit_limit_arrays(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
     """Broadcast arrays of unit joint limits, checked like `check_joint_limits` with rho_max <= sqrt(3/2)."""
+    lo, hi = reals("rho_min", rho_min), reals("rho_max", rho_max)
     try:
-        lo, hi = np.broadcast_arrays(np.asarray(rho_min, dtype=float), np.asarray(rho_max, dtype=float))
-    except (TypeError, ValueError, OverflowError):
-        raise InputError("rho_min and rho_max must be numbers or arrays of numbers of broadcastable shapes") from None
+        lo, hi = np.broadcast_arrays(lo, hi)
+    except ValueError:
+        raise InputError(f"rho_min and rho_max must have broadcastable shapes, got {lo.shape} and {hi.shape}") from None
     for name, values, ok, expected in (
         ("rho_min", lo, (lo >= RHO_MIN_FLOOR) & (lo <= 1), f"in [{RHO_MIN_FLOOR:g}, 1]"),
         ("rho_max", hi, (hi >= 1) & (hi <= SQRT_3_2), "in [1, sqrt(3/2)]"),

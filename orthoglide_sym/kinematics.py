@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import kinematics as _gen
-from .validate import length, sign, vectors
+from .validate import length, show, sign, vectors
 
 __all__ = ["inverse_kinematics", "direct_kinematics", "SINGULAR_TOLERANCE", "SMALLEST_JOINT"]
 
@@ -62,7 +62,7 @@ def _branch(branch: Any) -> tuple[int, int, int]:
     except (TypeError, InputError):
         signs = ()
     if len(signs) != 3:
-        raise InputError(f"branch must be three signs +1/-1, got {branch!r}")
+        raise InputError(f"branch must be three signs +1/-1, got {show(branch)}")
     return signs[0], signs[1], signs[2]
 
 

@@ -26,7 +26,7 @@ from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
 from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
-from .validate import real
+from .validate import real, show
 from .workspace import factors_from_pose
 
 __all__ = ["prototype_design", "encoder_offset", "OffsetResult"]
@@ -109,7 +109,7 @@ def encoder_offset(offset: float, joints: str = AXES, design: StrategyDesign | N
     """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
     offset = real("offset", offset)
     if not isinstance(joints, str) or not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
-        raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
+        raise InputError(f"joints must be distinct letters of 'xyz', got {show(joints)}")
     if design is not None and not isinstance(design, StrategyDesign):
         raise InputError(f"design must be a design.StrategyDesign (see prototype_design), got {type(design).__name__}")
     design = prototype_design() if design is None else design

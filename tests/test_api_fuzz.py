@@ -46,12 +46,18 @@ VALID_CALLS = {
     certify.certify_singularity_free: dict(label="box", rho_min=Fraction(1, 2), rho_max=Fraction(11, 10), rho_sum_max=Fraction(3)),
 }
 CASES = [(f, name) for f, call in VALID_CALLS.items() for name in call]
+MESSAGE_LIMIT = 300
+"""Longest message: a long value is cut (validate.show), never repeated in full."""
 
 NAN = float("nan")
 PINNED = [NAN, math.inf, -math.inf, -1.0, 0.0, -0.0, 1e308, -1e308, 5e-324, 1e-300, 10**400, 1 - 2**-53, 1 + 2**-52,
           "abc", "", "0.5", "__import__('os')", None, True, False, [], [1.0, 2.0], [NAN, 0.0, 0.0], [[0.1, 0.2]],
           {}, object(), complex(1, 1), np.float64(NAN), np.int64(2), np.bool_(True), Fraction(1, 3), (1, 1), (1, 1, 0),
-          ("+", "+", "+"), "xx", 2**31, 10**7]
+          ("+", "+", "+"), "xx", 2**31, 10**7,
+          # text, bytes and bools that float() or numpy would read as numbers (found: all accepted)
+          b"0.5", bytearray(b"2"), "٠.٥", np.str_("0.5"), np.array("0.5"), ["0.1", "0.2", "0.3"], ["٠.١", "0.2", "0.3"],
+          [b"0.1", b"0.2", b"0.3"], [False] * 3, [True, 0.1, 0.1], np.array([True, False, True]), np.array(["0.1", "0.2", "0.3"]),
+          "9" * 5000, 10**5000, [0.1] * 5000]  # long values: cut in the message
 hostile = st.one_of(
     st.sampled_from(PINNED),
     st.floats(),
@@ -86,6 +92,7 @@ def check_call(f, argument, value):
     except OrthoglideError as exc:
         message = str(exc)
         assert message and "\n" not in message, f"{f.__name__}: multi-line or empty message {message!r}"
+        assert len(message) <= MESSAGE_LIMIT, f"{f.__name__}({argument}=...): a message of {len(message)} characters"
         assert "nan" not in message.lower() or "nan" in repr(value).lower(), f"{f.__name__}: NaN in {message!r}"
         assert _names(message, argument), f"{f.__name__}({argument}={value!r}): message does not name it: {message!r}"
         return
@@ -108,6 +115,31 @@ def check_call(f, argument, value):
 @example(value=[0.0078125, 0.03125])  # the same in 1 / mu^2
 def test_hostile_argument(f, argument, value):
     check_call(f, argument, value)
+
+
+def _spelled(value, as_text):
+    """A number (or a list of numbers) spelled by `as_text`; None for an argument that is not numeric."""
+    if isinstance(value, (bool, str)) or value is None or callable(value):
+        return None
+    if isinstance(value, (list, tuple)):
+        spelled = [_spelled(v, as_text) for v in value]
+        return None if None in spelled else type(value)(spelled)
+    return as_text(value) if isinstance(value, (int, float, Fraction)) else None
+
+
+SPELLINGS = {"str": str, "bytes": lambda v: str(v).encode(), "Arabic-Indic digits": lambda v: str(v).translate(str.maketrans("0123456789", "٠١٢٣٤٥٦٧٨٩")),
+             "bool": lambda v: bool(v)}
+NUMERIC = [(f, a, k) for f, a in CASES for k in SPELLINGS if _spelled(VALID_CALLS[f][a], SPELLINGS[k]) is not None]
+
+
+@pytest.mark.parametrize("f, argument, spelling", NUMERIC, ids=[f"{f.__name__}-{a}-{k}" for f, a, k in NUMERIC])
+def test_a_number_given_as_text_bytes_or_bool_is_refused(f, argument, spelling):
+    """The README's error table: text is refused, even text float() would read (found: mu="0.5", L="2",
+    ["٠.١", "0.2", "0.3"], b"2" and [False] * 3 were accepted)."""
+    value = _spelled(VALID_CALLS[f][argument], SPELLINGS[spelling])
+    with pytest.raises(errors.InputError) as caught:
+        f(**{**VALID_CALLS[f], argument: value})
+    assert _names(str(caught.value), argument), str(caught.value)
 
 
 def test_every_public_function_is_fuzzed():

@@ -58,7 +58,10 @@ SLOW = ["design --mu", "design --mu-min", "design --manipulability", "design --c
 
 HOSTILE = ["nan", "NaN", "inf", "-inf", "Infinity", "-1", "0", "-0.0", "1e308", "-1e308", "1e309", "1e-320", "5e-324",
            "1e-20", "1e160", "abc", "", " ", "1/2", "__import__('os')", "0x10", "١", "1_000", " 1 ", "+", "-", "1e",
-           "--json", "2", "0.5", "1e6", "0.999999999", "1.0000001", "9" * 5000]
+           "--json", "2", "0.5", "1e6", "0.999999999", "1.0000001", "9" * 5000, "x" * 5000,
+           "٠.٥", "١٢", "１", "０.５", "²", "1\u00a0", "\u20031", "𝟏"]  # digits of other scripts, and Unicode spaces
+MESSAGE_LIMIT = 300
+"""Longest error line: a long value is cut (validate.cut), never repeated in full."""
 TEXT = st.text(st.characters(blacklist_characters="\x00"), max_size=8).filter(lambda v: not v.startswith("-"))
 
 
@@ -163,6 +166,7 @@ def check(argv, culprit=None, *, layout=None):
     else:
         assert out == "", argv
         assert err.startswith("orthoglide: error: ") and err.endswith("\n") and err.count("\n") == 1, (argv, err)
+        assert len(err) <= MESSAGE_LIMIT, f"{argv}: a message of {len(err)} characters: {err[:200]}"
         assert culprit is None or named(culprit, err), f"{argv}: the message does not name {culprit}: {err}"
         assert any(NAN.search(a) for a in argv) or not NAN.search(err), (argv, err)
     return code, out, err, files
@@ -175,6 +179,28 @@ def test_the_base_command_lines_are_valid(base):
     if base in ("report", "figures"):
         assert set(out.splitlines()) == ({"out/report.md", "out/report.html"} if base == "report" else {"out/fig5.png", "out/fig5.svg"})
     assert ("certificate.json" in files) == (base == "certify --record")
+
+
+OTHER_DIGITS = {"Arabic-Indic": "٠١٢٣٤٥٦٧٨٩", "fullwidth": "０１２３４５６７８９", "Devanagari": "०१२३४५६७८९"}
+NUMERIC_SLOTS = [(b, k) for b in VALID for k, v in VALID[b][1] if re.fullmatch(r"-?[0-9.]+", v)]
+
+
+@pytest.mark.parametrize("script", OTHER_DIGITS)
+@pytest.mark.parametrize("base, key", NUMERIC_SLOTS, ids=[f"{b}-{k}" for b, k in NUMERIC_SLOTS])
+def test_digits_of_other_scripts_are_refused_in_every_number(base, key, script):
+    """float() and int() read '١' as 1; the command line reads ASCII numbers only, everywhere (found: `ik ١ ٠ ٠`
+    was accepted while `--strategy ١` was refused)."""
+    value = dict(VALID[base][1])[key].translate(str.maketrans("0123456789", OTHER_DIGITS[script]))
+    code, *_ = check(argv_of(base, replace={key: value}), key)
+    assert code == 2
+
+
+def test_a_long_value_is_cut_in_the_message():
+    """Found: a 5000-character value was repeated in full in the error line (argparse's and ours)."""
+    for argv in (["ik", "9" * 5000, "0", "0"], ["certify", "--what", "x" * 5000], ["ik", "0", "0", "0", "--bogus" + "y" * 5000],
+                 ["sensitivity", "--offset", "1", "--joints", "x" * 5000]):
+        _, _, err, _ = check(argv)
+        assert len(err) <= 200 and "..." in err, err
 
 
 def test_names_are_found_as_words_only():

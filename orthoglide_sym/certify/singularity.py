@@ -7,7 +7,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import InputError
-from ..validate import exact
+from ..validate import exact, show
 from .balls import ball, square
 
 SINGULARITY_DEPTH = 18  # bisections of the joint box (longest side first) before a box is left undecided
@@ -79,11 +79,11 @@ def certify_singularity_free(label: str, rho_min: Fraction, rho_max: Fraction, r
         raise InputError(f"label must be a string, got {type(label).__name__}")
     rho_min, rho_max = exact("rho_min", rho_min), exact("rho_max", rho_max)
     if not 0 < rho_min < rho_max <= 2:
-        raise InputError(f"rho_min and rho_max must satisfy 0 < rho_min < rho_max <= 2 (eq. 2, L = 1), got [{rho_min}, {rho_max}]")
+        raise InputError(f"rho_min and rho_max must satisfy 0 < rho_min < rho_max <= 2 (eq. 2, L = 1), got [{show(rho_min)}, {show(rho_max)}]")
     if rho_sum_max is not None:
         rho_sum_max = exact("rho_sum_max", rho_sum_max)
         if rho_sum_max <= 0:
-            raise InputError(f"rho_sum_max must be positive, got {rho_sum_max}")
+            raise InputError(f"rho_sum_max must be positive, got {show(rho_sum_max)}")
     report = SingularityReport(label, rho_min, rho_max, rho_sum_max)
     stack: list[tuple[tuple[tuple[Fraction, Fraction], ...], int]] = [(((rho_min, rho_max),) * 3, 0)]
     while stack:

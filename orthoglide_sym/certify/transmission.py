@@ -9,7 +9,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import InputError
-from ..validate import callback, exact, integer, one_of
+from ..validate import callback, exact, integer, one_of, show
 from .balls import ball, constant_term, load_flint, square
 from .constants import enclose_constants
 from .formulas import q_minus_bound, q_plus_bound, r_minus_bound
@@ -263,14 +263,14 @@ def certify_transmission(
     """
     one_of("kind", kind, KINDS)
     if not isinstance(mu_range, (tuple, list)) or len(mu_range) != 2:
-        raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {mu_range!r}")
+        raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {show(mu_range)}")
     lo, hi = exact("mu_range[0]", mu_range[0]), exact("mu_range[1]", mu_range[1])
     if not 0 < lo < hi < 1:
-        raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{lo}, {hi}]")
+        raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{show(lo)}, {show(hi)}]")
     mu_range = (lo, hi)
     factor = exact("factor", factor)
     if not 0 < factor * hi < 1:
-        raise InputError(f"factor must be positive with factor * mu_max < 1, got {factor}")
+        raise InputError(f"factor must be positive with factor * mu_max < 1, got {show(factor)}")
     max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
     cells = integer("cells", cells, 1, MAX_CELLS)
     progress = callback("progress", progress)

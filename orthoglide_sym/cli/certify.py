@@ -12,6 +12,7 @@ from .. import certify
 from ..atomic import write_atomic
 from ..errors import InputError
 from ..progress import bar
+from ..validate import show
 from .support import output_file
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "all")
@@ -54,7 +55,7 @@ def run(args: argparse.Namespace) -> None:
         try:
             write_atomic(target, json.dumps(data, indent=2) + "\n")
         except OSError as exc:
-            raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
+            raise InputError(f"--record: cannot write {show(args.record)}: {exc.strerror or exc}") from None
     if args.json:
         if args.what == "constants":
             print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))

@@ -6,7 +6,8 @@ import argparse
 from typing import Any
 
 from ..constants import constants
-from .support import emit
+from ..validate import show
+from .support import emit, whole
 
 
 def run(args: argparse.Namespace) -> None:
@@ -17,9 +18,9 @@ def run(args: argparse.Namespace) -> None:
 
 def _digits(text: str) -> int:
     try:
-        return int(text)
+        return whole(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected an integer, got {show(text)}") from None
 
 
 def register(sub: Any) -> None:

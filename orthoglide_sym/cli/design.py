@@ -6,12 +6,13 @@ import argparse
 from typing import Any
 
 from ..design import Design, design
+from ..validate import show
 from .support import emit, number
 
 
 def _strategy(text: str) -> int:
     if text not in ("1", "2", "3"):
-        raise argparse.ArgumentTypeError(f"expected 1, 2 or 3, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected 1, 2 or 3, got {show(text)}")
     return int(text)
 
 

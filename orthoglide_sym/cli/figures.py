@@ -9,6 +9,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
+from ..validate import show
 from .support import output_folder
 
 
@@ -29,7 +30,7 @@ def draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
         written: list[Path] = figures.write_figures(folder, only, figures.DRAFT if draft else figures.FINE)
         return written
     except OSError as exc:
-        raise InputError(f"--out: cannot write to {str(folder)!r}: {exc.strerror}") from None
+        raise InputError(f"--out: cannot write to {show(str(folder))}: {exc.strerror}") from None
 
 
 def run(args: argparse.Namespace) -> None:

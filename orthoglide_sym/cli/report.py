@@ -8,6 +8,7 @@ from typing import Any
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
 from ..report import write_report
+from ..validate import show
 from .figures import draw
 from .support import output_folder
 
@@ -20,7 +21,7 @@ def run(args: argparse.Namespace) -> None:
     try:
         paths = write_report(out, names)
     except OSError as exc:
-        raise InputError(f"--out: cannot write to {str(out)!r}: {exc.strerror}") from None
+        raise InputError(f"--out: cannot write to {show(str(out))}: {exc.strerror}") from None
     for path in paths:
         print(path)
 

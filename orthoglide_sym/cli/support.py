@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from ..errors import InputError, OrthoglideError
-from ..validate import real
+from ..validate import cut, real, show
 
 
 class UsageError(Exception):
@@ -19,15 +19,27 @@ class UsageError(Exception):
 
 class Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
-        raise UsageError(message)
+        raise UsageError(" ".join(map(cut, message.split(" "))))  # argparse repeats the values it refuses in full
 
 
 def number(text: str) -> float:
-    """A finite real, for argparse (no eval: float() only)."""
+    """A finite real written in ASCII, for argparse (no eval: float() only)."""
     try:
-        return real("value", text)
-    except OrthoglideError:
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}") from None
+        return real("value", float(_ascii(text)))
+    except (ValueError, OrthoglideError):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {show(text)}") from None
+
+
+def whole(text: str) -> int:
+    """An integer written in ASCII (int() only); ValueError otherwise."""
+    return int(_ascii(text))
+
+
+def _ascii(text: str) -> str:
+    """`text` if it is ASCII: float() and int() also read other scripts' digits ('١' is 1), which the command line refuses."""
+    if not text.isascii():
+        raise ValueError("not ASCII")
+    return text
 
 
 def emit(args: argparse.Namespace, data: dict[str, Any], text: str) -> None:
@@ -44,19 +56,19 @@ def sign(text: str) -> int:
         return 1
     if text in ("-", "-1"):
         return -1
-    raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
+    raise argparse.ArgumentTypeError(f"expected + or -, got {show(text)}")
 
 
 def output_folder(option: str, text: str, sub: str | None = None) -> Path:
     """The folder `text` (/ `sub`), created if need be; InputError naming `option` when it cannot be written."""
     if not text.strip():
-        raise InputError(f"{option} must name a folder, got {text!r}")
+        raise InputError(f"{option} must name a folder, got {show(text)}")
     path = Path(text) / sub if sub else Path(text)
     try:
         path.mkdir(parents=True, exist_ok=True)
         tempfile.TemporaryFile(dir=path).close()
     except OSError as exc:
-        raise InputError(f"{option}: cannot write to the folder {str(path)!r}: {exc.strerror or exc}") from None
+        raise InputError(f"{option}: cannot write to the folder {show(str(path))}: {exc.strerror or exc}") from None
     return path
 
 
@@ -65,8 +77,8 @@ def output_file(option: str, text: str) -> Path:
     path = Path(text)
     try:
         if not text.strip() or path.is_dir():
-            raise InputError(f"{option} must name a file, got {text!r}")
+            raise InputError(f"{option} must name a file, got {show(text)}")
         tempfile.TemporaryFile(dir=path.parent).close()
     except OSError as exc:
-        raise InputError(f"{option}: cannot write to the folder of {text!r}: {exc.strerror or exc}") from None
+        raise InputError(f"{option}: cannot write to the folder of {show(text)}: {exc.strerror or exc}") from None
     return path

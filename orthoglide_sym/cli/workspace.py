@@ -8,17 +8,17 @@ from typing import Any
 
 from .. import workspace
 from ..progress import bar
-from ..validate import in_interval, integer
-from .support import Parser, emit, number
+from ..validate import in_interval, integer, show
+from .support import Parser, emit, number, whole
 
 
 def samples(text: str) -> int:
-    """An integer from MIN_SAMPLES to MAX_SAMPLES, for argparse (int() only)."""
+    """An integer from MIN_SAMPLES to MAX_SAMPLES written in ASCII, for argparse (int() only)."""
     try:
-        return integer("value", int(text), workspace.MIN_SAMPLES, workspace.MAX_SAMPLES)
+        return integer("value", whole(text), workspace.MIN_SAMPLES, workspace.MAX_SAMPLES)
     except ValueError:  # InputError is one
         raise argparse.ArgumentTypeError(
-            f"expected an integer from {workspace.MIN_SAMPLES} to {workspace.MAX_SAMPLES}, got {text!r}"
+            f"expected an integer from {workspace.MIN_SAMPLES} to {workspace.MAX_SAMPLES}, got {show(text)}"
         ) from None
 
 
