@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 
-ROOT = os.geteuid() == 0  # chmod does not stop root from writing
+ROOT = os.geteuid() == 0  # chmod does not stop root from writing: see read_only
 NAN = re.compile(r"\bnan\b", re.IGNORECASE)
 
 # Valid command lines: a head and (key, value) slots. A key is an option, or P1..P3 / RHO1..RHO3 for the
@@ -130,15 +130,14 @@ def sandbox():
 
 
 def run(argv, *, layout=None):
-    """(status, stdout, stderr, files written) of the command in a sandbox; no Python warning may reach the user."""
+    """(status, stdout, stderr, files written) of the command in a sandbox; no Python warning may reach the user.
+    `layout(sandbox)`, a context manager, prepares the sandbox for the run and undoes its changes after."""
     out, err = io.StringIO(), io.StringIO()
     with sandbox() as tmp, warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        if layout:
-            layout(tmp)
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        with layout(tmp) if layout else contextlib.nullcontext(), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             code = main(argv)
-        files = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file())
+            files = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file())
     shown = [f"{w.category.__name__}: {w.message}" for w in caught if not issubclass(w.category, (DeprecationWarning, PendingDeprecationWarning))]
     assert not shown, f"{argv}: warnings reach stderr: {shown[:3]}"
     assert code in (0, 2), f"{argv}: exit status {code}"
@@ -303,12 +302,43 @@ def test_an_unwritable_output_folder_exits_2_naming_out(command, folder):
     assert all(p.startswith(folder + "/") for p in out.splitlines())
 
 
-@pytest.mark.skipif(ROOT, reason="root writes into read-only folders")
-@pytest.mark.parametrize("command", WRITERS)
+@contextlib.contextmanager
+def read_only(folder):
+    """`folder` made read-only for this process, and back: chmod for a user; for root, whom chmod does not
+    stop (as in CI), the immutable attribute (chattr +i) or else a read-only bind mount. A probe write must fail."""
+    if not ROOT:
+        folder.chmod(0o555)
+        undo = [["chmod", "755", str(folder)]]
+    elif subprocess.run(["chattr", "+i", str(folder)], capture_output=True).returncode == 0:
+        undo = [["chattr", "-i", str(folder)]]
+    elif subprocess.run(["mount", "--bind", str(folder), str(folder)], capture_output=True).returncode == 0:
+        undo = [["umount", str(folder)]]
+        if subprocess.run(["mount", "-o", "remount,bind,ro", str(folder)], capture_output=True).returncode != 0:
+            subprocess.run(undo[0], check=True)
+            pytest.skip("root, and neither chattr +i nor a read-only bind mount is allowed here")
+    else:
+        pytest.skip("root, and neither chattr +i nor a read-only bind mount is allowed here")
+    try:
+        with pytest.raises(OSError):
+            (folder / "probe").write_text("x")  # the folder really is read-only for the command
+        yield folder
+    finally:
+        for command in undo:
+            subprocess.run(command, check=True)
+
+
+def read_only_layout(tmp):
+    (tmp / "ro").mkdir()
+    return read_only(tmp / "ro")
+
+
+@pytest.mark.parametrize("command", WRITERS + [["certify", "--quiet", "--what", "all"]])
 @pytest.mark.parametrize("folder", ["ro", "ro/sub"])
 def test_a_read_only_output_folder_exits_2_naming_out(command, folder):
-    code, *_ = check([*command, "--out", folder], "--out", layout=lambda tmp: (tmp / "ro").mkdir(mode=0o500))
-    assert code == 2
+    option = "--record" if command[0] == "certify" else "--out"
+    target = folder + "/certificate.json" if option == "--record" else folder
+    code, _, _, files = check([*command, option, target], option, layout=read_only_layout)
+    assert code == 2 and not [f for f in files if f.startswith("ro/")]
 
 
 def test_an_unwritable_record_is_refused_before_certifying():

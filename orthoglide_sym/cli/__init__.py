@@ -1,8 +1,10 @@
 """The `orthoglide` command (also `python -m orthoglide_sym`): one module a subcommand.
 
-Every failure is one line on stderr and exit status 2; numbers are parsed with float(),
-never evaluated. A reader that closes the output early (`orthoglide verify | head -1`) ends the
-command quietly with status 1, as Python's documentation recommends for a broken pipe.
+Bad input is one line on stderr and exit status 2; numbers are parsed with float() or int(), in
+ASCII only, never evaluated. Output that cannot be written (a full disk, a character the output's
+encoding lacks) is one line and status 1; a reader that closes the output early (`orthoglide
+verify | head -1`) ends the command quietly with status 1, as Python's documentation recommends
+for a broken pipe; an interrupt (Ctrl-C) is one line and status 130 (128 + SIGINT).
 """
 
 from __future__ import annotations
@@ -34,10 +36,27 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser().parse_args(argv)
         args.run(args)
+        sys.stdout.flush()  # a write error of buffered output shows here, not at exit
     except (UsageError, OrthoglideError) as exc:
         print(f"orthoglide: error: {exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so that the exit-time flush is silent too
+        _discard_stdout()
         return 1
+    except (OSError, UnicodeEncodeError) as exc:
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+        print(f"orthoglide: error: cannot write the output: {reason}", file=sys.stderr)
+        _discard_stdout()
+        return 1
+    except KeyboardInterrupt:
+        print(("\n" if sys.stderr.isatty() else "") + "orthoglide: interrupted", file=sys.stderr)  # off the progress bar's line
+        return 130
     return 0
+
+
+def _discard_stdout() -> None:
+    """Point standard output at the null device, so that the exit-time flush of what is left is silent too."""
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except (OSError, ValueError):  # no file descriptor: an in-memory stream, nothing flushes it at exit
+        pass

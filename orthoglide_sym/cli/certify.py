@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from fractions import Fraction
 from typing import Any
 
@@ -49,11 +50,17 @@ def _singularity_outcome(r: dict[str, Any]) -> str:
 def run(args: argparse.Namespace) -> None:
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
-    target = None if args.record is None else output_file("--record", args.record)
+    if args.record == "-" and args.json:
+        raise InputError("--record - and --json both print to standard output: give one of them")
+    target = None if args.record in (None, "-") else output_file("--record", args.record)
     data, reports = record(args.what, args.quiet)
+    certificate = json.dumps(data, indent=2) + "\n"
+    if args.record == "-":
+        sys.stdout.write(certificate)
+        return
     if target is not None:
         try:
-            write_atomic(target, json.dumps(data, indent=2) + "\n")
+            write_atomic(target, certificate)
         except OSError as exc:
             raise InputError(f"--record: cannot write {show(args.record)}: {exc.strerror or exc}") from None
     if args.json:
@@ -78,5 +85,6 @@ def register(sub: Any) -> None:
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
+    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
+                   "replaced whole); '-' prints it instead of the summary")
     p.set_defaults(run=run)

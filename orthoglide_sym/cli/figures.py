@@ -10,11 +10,11 @@ from typing import Any
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
 from ..validate import show
-from .support import output_folder
+from .support import output_folder, print_paths
 
 
-def _figures() -> ModuleType:
-    """The matplotlib part, imported only when figures are drawn."""
+def figures_module() -> ModuleType:
+    """The matplotlib part, imported only when figures are drawn (and before any file is touched)."""
     try:
         from ..plotting import figures
     except ImportError as exc:
@@ -23,19 +23,23 @@ def _figures() -> ModuleType:
     return figures
 
 
-def draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
-    """Draw the figures (or only `only`) into `folder`; the paths written."""
-    figures = _figures()
+def files(figures: ModuleType, only: str | None) -> list[str]:
+    """The names of the files that drawing every figure (or only `only`) writes."""
+    return [f"{name}.{fmt}" for name in figures.FIGURES if only in (None, name) for fmt in figures.FORMATS]
+
+
+def draw(figures: ModuleType, folder: Path, only: str | None, draft: bool) -> list[Path]:
+    """Draw the figures (or only `only`) into `folder`, checked by `output_folder`; the paths written."""
     try:
         written: list[Path] = figures.write_figures(folder, only, figures.DRAFT if draft else figures.FINE)
         return written
     except OSError as exc:
-        raise InputError(f"--out: cannot write to {show(str(folder))}: {exc.strerror}") from None
+        raise InputError(f"--out: cannot write to {show(str(folder))}: {exc.strerror or exc}") from None
 
 
 def run(args: argparse.Namespace) -> None:
-    for path in draw(output_folder("--out", args.out), args.only, args.draft):
-        print(path)
+    figures = figures_module()
+    print_paths(draw(figures, output_folder("--out", args.out, files(figures, args.only)), args.only, args.draft))
 
 
 def register(sub: Any) -> None:

@@ -9,21 +9,24 @@ from ..errors import InputError
 from ..plotting.data import CAPTIONS
 from ..report import write_report
 from ..validate import show
-from .figures import draw
-from .support import output_folder
+from .figures import draw, figures_module, files
+from .support import output_folder, print_paths
+
+PAGES = ("report.md", "report.html")
+"""The files write_report writes into --out (the figures go to --out/figures/)."""
 
 
 def run(args: argparse.Namespace) -> None:
-    out = output_folder("--out", args.out)
+    figures = None if args.no_figures else figures_module()
+    out = output_folder("--out", args.out, [*PAGES, *(f"figures/{name}" for name in ([] if figures is None else files(figures, None)))])
     names: list[str] = []
-    if not args.no_figures:
-        names = sorted({p.stem for p in draw(output_folder("--out", args.out, "figures"), None, args.draft)}, key=list(CAPTIONS).index)
+    if figures is not None:
+        names = sorted({p.stem for p in draw(figures, out / "figures", None, args.draft)}, key=list(CAPTIONS).index)
     try:
         paths = write_report(out, names)
     except OSError as exc:
-        raise InputError(f"--out: cannot write to {show(str(out))}: {exc.strerror}") from None
-    for path in paths:
-        print(path)
+        raise InputError(f"--out: cannot write to {show(str(out))}: {exc.strerror or exc}") from None
+    print_paths(paths)
 
 
 def register(sub: Any) -> None:

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import sys
 import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, NoReturn
 
+from ..atomic import check_target
 from ..errors import InputError, OrthoglideError
 from ..validate import cut, real, show
 
@@ -59,26 +62,63 @@ def sign(text: str) -> int:
     raise argparse.ArgumentTypeError(f"expected + or -, got {show(text)}")
 
 
-def output_folder(option: str, text: str, sub: str | None = None) -> Path:
-    """The folder `text` (/ `sub`), created if need be; InputError naming `option` when it cannot be written."""
-    if not text.strip():
+def output_folder(option: str, text: str, files: Iterable[str]) -> Path:
+    """The folder `text`, ready for `files` (paths relative to it): every target checked before any is
+    written (see `atomic`), then the folders created; InputError naming `option` when one cannot be written."""
+    if not text.strip() or text == "-" or "\0" in text:
         raise InputError(f"{option} must name a folder, got {show(text)}")
-    path = Path(text) / sub if sub else Path(text)
+    folder = Path(text)
+    targets = [folder / name for name in files]
+    for writable in {_nearest_existing(option, t.parent) for t in [folder / "_", *targets]}:
+        try:
+            tempfile.TemporaryFile(dir=writable).close()
+        except OSError as exc:
+            raise InputError(f"{option}: cannot write to the folder {show(str(writable))}: {exc.strerror or exc}") from None
+    for target in targets:
+        _check(option, target)
     try:
-        path.mkdir(parents=True, exist_ok=True)
-        tempfile.TemporaryFile(dir=path).close()
+        for parent in {t.parent for t in targets} | {folder}:
+            parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise InputError(f"{option}: cannot write to the folder {show(str(path))}: {exc.strerror or exc}") from None
-    return path
+        raise InputError(f"{option}: cannot create the folder {show(exc.filename or text)}: {exc.strerror or exc}") from None
+    return folder
 
 
 def output_file(option: str, text: str) -> Path:
     """The file `text`, checked writable before any work (its folder must exist); InputError naming `option`."""
+    if not text.strip() or "\0" in text:
+        raise InputError(f"{option} must name a file, got {show(text)}")
     path = Path(text)
     try:
-        if not text.strip() or path.is_dir():
-            raise InputError(f"{option} must name a file, got {show(text)}")
         tempfile.TemporaryFile(dir=path.parent).close()
     except OSError as exc:
         raise InputError(f"{option}: cannot write to the folder of {show(text)}: {exc.strerror or exc}") from None
+    _check(option, path)
     return path
+
+
+def _check(option: str, target: Path) -> None:
+    """InputError naming `option` unless `target` is absent or a regular file (atomic.check_target)."""
+    try:
+        check_target(target)
+    except OSError as exc:
+        raise InputError(f"{option}: cannot write {show(str(target))}: {exc.strerror or exc}") from None
+
+
+def _nearest_existing(option: str, path: Path) -> Path:
+    """The deepest existing folder on the way to `path`; InputError if a file blocks the way."""
+    while not os.path.lexists(path) and path != path.parent:
+        path = path.parent
+    if not os.path.isdir(path):
+        raise InputError(f"{option}: cannot write to the folder {show(str(path))}: it is not a folder")
+    return path
+
+
+def print_paths(paths: Iterable[Path]) -> None:
+    """One path a line, as the file system spells it: a name the output's encoding lacks goes out as its bytes."""
+    text = "".join(f"{path}\n" for path in paths)
+    try:
+        sys.stdout.write(text)
+    except UnicodeEncodeError:  # e.g. the undecodable byte of a name, held as a lone surrogate
+        sys.stdout.flush()
+        sys.stdout.buffer.write(os.fsencode(text))
