@@ -8,7 +8,7 @@ are not computed there. This step runs the shipped command (`python -m orthoglid
 stores every command line with its output in evidence.json, together with a Monte-Carlo estimate
 for one more reading of V0 computed here from the derived expressions. `claims()` (called by
 derivations/transmission.py) compares the stored numbers with the printed ones (printed.py) at
-the printed precision. tests/test_numeric.py recomputes every stored number at a coarse
+the printed precision. tests/test_evidence.py recomputes every stored number at a coarse
 resolution and checks that both agree within their error bars, and that evidence.json holds
 exactly the commands listed here.
 """
@@ -34,8 +34,8 @@ from .model import L, px, py, pz, rx, ry, rz
 
 ROOT = Path(__file__).resolve().parent.parent
 STORE = Path(__file__).with_suffix(".json")
-V0_SAMPLES = 131072
-TABLE2_SAMPLES = 32768
+V0_SAMPLES = 262144
+TABLE2_SAMPLES = 65536
 MC_POINTS = 4_000_000
 MC_SEED = 20040101
 MC_COMMAND = f"python -m derivations.evidence (Monte Carlo, {MC_POINTS} points, seed {MC_SEED})"
@@ -137,7 +137,8 @@ def _matches(derived: float, error: float, shown: str) -> bool:
 
 
 def _pm(result: dict[str, Any], digits: int = 5) -> str:
-    return f"{result['fraction']:.{digits}f} +- {result['error']:.{digits}f}"
+    """fraction +- error, the error to two significant digits (a bar smaller than the fraction's last digit still shows)."""
+    return f"{result['fraction']:.{digits}f} +- {result['error']:.2g}"
 
 
 def _bounds_text(lo: sp.Expr | None, hi: sp.Expr | None) -> str:
@@ -240,7 +241,8 @@ def _table2_claim(results: dict[str, Any], head: tuple[str, str, str], paper: st
         evidence=(
             "dextrous region = the part of W0 where the three transmission factors (singular values of J, closed-form "
             "kernels) meet the bounds; volumes by quadrature over ray directions with bisection along rays, error bars "
-            f"from half-resolution runs ({TABLE2_SAMPLES} directions). Printed values matched by the rays reading: "
+            f"95% half-widths from 8 randomly rotated copies of the direction grid ({TABLE2_SAMPLES} directions in all). "
+            "Printed values matched by the rays reading: "
             f"{sum(matches)} of 6 ({', '.join(v for v, ok in zip(printed.TABLE2.values(), matches) if ok) or 'none'}). "
             "The two readings differ only where an upper bound is crossed twice along a ray. With the paper's "
             f"V0 = {printed.FIG3_V0_FRACTION} V_sphere as denominator (see fig3-volume), {by_paper} of the six printed "

@@ -19,12 +19,19 @@ readings of a region's volume:
         segments satisfying the kinematic constraints", Section 4.3);
   set   every point of the region, wherever it is on the ray.
 
-Both are deterministic quadratures: Gauss-Legendre in cos(polar angle) times the midpoint
-rule in azimuth over the directions; along each ray a scan of `SCAN` nodes (the last one at
-the sphere) brackets every change of membership, refined by bisection to 2^-32 of a scan
-cell, so that the radial integral of r^2 is exact up to changes closer than a scan cell. The
-error bar is |V(n) - V(n/2)| + |V(SCAN) - V(SCAN/2)|: the differences to a run with half the
-directions per axis and to one with half the scan nodes.
+The directions are REPLICATES copies of one product rule (Gauss-Legendre in cos(polar angle)
+times the midpoint rule in azimuth), each turned by an independent uniformly random rotation
+(seeded: the result is a function of `seed`). A rotated rule is an unbiased estimate of the
+integral over the sphere whatever the integrand, which here is discontinuous where a region's
+boundary turns tangent to a ray; so the replicates are independent unbiased estimates, and their
+spread measures the quadrature error where a comparison of grids does not. Along each ray a scan
+of `SCAN` nodes (the last one at the sphere) brackets every change of membership, refined by
+bisection to 2^-32 of a scan cell: the radial integral of r^2 is exact up to changes closer than
+a scan cell. The error bar is STUDENT_T standard errors of the mean of the replicates (a 95%
+confidence half-width; a ratio of means for a fraction of V0), plus the difference to the same
+replicates scanned with SCAN/2 nodes, which bounds what the scan misses if halving the scan cell
+at least halves it. tests/test_workspace.py checks the coverage against references computed
+independently (tests/volume_reference.py).
 """
 
 from __future__ import annotations
@@ -46,7 +53,7 @@ from .generated import transmission as _gt
 from .kinematics import SINGULAR_TOLERANCE, Array
 from .validate import callback, in_interval, integer, length, one_of, vectors
 
-__all__ = ["transmission_factors", "volume", "Volume", "METHODS", "DEFAULT_SAMPLES", "MIN_SAMPLES", "MAX_SAMPLES"]
+__all__ = ["transmission_factors", "volume", "Volume", "METHODS", "DEFAULT_SAMPLES", "MIN_SAMPLES", "MAX_SAMPLES", "MAX_SEED"]
 
 Mask = NDArray[np.bool_]
 
@@ -59,11 +66,19 @@ SCAN = 64
 BISECTIONS = 32
 """Bisection steps per change of membership: 2^-32 of a scan cell."""
 
-DEFAULT_SAMPLES = 8192
-"""Directions of the default quadrature (2 n^2 with n = 64 Gauss-Legendre nodes)."""
+REPLICATES = 8
+"""Independently rotated copies of the direction grid."""
+
+STUDENT_T = 2.3646
+"""Two-sided 95% quantile of Student's t with REPLICATES - 1 = 7 degrees of freedom."""
+
+DEFAULT_SAMPLES = 16384
+"""Directions of the default quadrature: REPLICATES x 2 n^2 with n = 32 Gauss-Legendre nodes."""
 
 MIN_SAMPLES, MAX_SAMPLES = 32, 2 * 1024**2
-"""Accepted numbers of directions (n = 4 to 1024 Gauss-Legendre nodes; the nodes cost O(n^2) memory)."""
+"""Accepted numbers of directions (n = 1 to 362 Gauss-Legendre nodes; the nodes cost O(n^2) memory)."""
+
+MAX_SEED = 2**64 - 1
 
 METHODS = ("rays", "set")
 
@@ -173,12 +188,12 @@ def _gauss_legendre(n: int) -> tuple[Array, Array]:
     return np.polynomial.legendre.leggauss(n)
 
 
-def _directions(n: int, start: int, stop: int) -> tuple[Array, Array]:
-    """Directions start..stop-1 of the n x 2n grid (n Gauss-Legendre nodes in cos(polar angle) x 2n
+def _directions(n: int, index: Array) -> tuple[Array, Array]:
+    """Directions `index` of the n x 2n grid (n Gauss-Legendre nodes in cos(polar angle) x 2n
     azimuths, row-major) and their weights; all 2 n^2 weights sum to 1. Built per block: memory
     does not grow with the number of directions."""
     z, wz = _gauss_legendre(n)
-    row, column = np.divmod(np.arange(start, stop), 2 * n)
+    row, column = np.divmod(index, 2 * n)
     azimuth = (column + 0.5) * np.pi / n
     sine = np.sqrt(1 - z[row] ** 2)
     u = np.stack([sine * np.cos(azimuth), sine * np.sin(azimuth), z[row]], axis=-1)
@@ -215,23 +230,49 @@ def _block(scan: int) -> int:
     return max(1, 4 * CHUNK // (scan + 1))
 
 
-def _integrate(region: Region, n: int, scan: int, tick: Callable[[], None]) -> dict[str, tuple[float, float]]:
-    """{method: (V0, V_region)} as fractions of the sphere's volume, with n x 2n directions and `scan` nodes."""
+def _rotations(seed: int, count: int) -> Array:
+    """`count` independent uniformly random rotations (count, 3, 3): unit quaternions from normal deviates."""
+    q = np.random.default_rng(seed).standard_normal((4, count))
+    a, b, c, d = q / np.linalg.norm(q, axis=0)
+    return np.array([
+        [a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c)],
+        [2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b)],
+        [2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d],
+    ]).transpose(2, 0, 1)
+
+
+def _integrate(region: Region, n: int, scan: int, rotations: Array, tick: Callable[[], None]) -> Array:
+    """(replicates, 2, 2): [V0, V_region] x [rays, set] as fractions of the sphere's volume, for each copy of
+    the n x 2n directions turned by one of `rotations`, with `scan` nodes along each ray."""
     radii = _scan_radii(scan)
     block = _block(scan)
-    totals = np.zeros((2, 2))  # [W0, region] x [rays, set]
-    for start in range(0, 2 * n * n, block):
-        ub, wb = _directions(n, start, min(start + block, 2 * n * n))
+    per_copy = 2 * n * n
+    totals = np.zeros((len(rotations), 2, 2))
+    for start in range(0, len(rotations) * per_copy, block):
+        replicate, index = np.divmod(np.arange(start, min(start + block, len(rotations) * per_copy)), per_copy)
+        ub, wb = _directions(n, index)
+        ub = np.einsum("nij,nj->ni", rotations[replicate], ub)
         points = (ub[:, None, :] * radii[None, 1:, None]).reshape(-1, 3)
         w0 = _in_w0(points)
         scans = [(Region(), w0)] + ([(region, w0 & region.bounds_hold(points))] if region.bounded else [])
         for row, (member, scanned) in enumerate(scans):
             inside = np.concatenate([np.ones((len(ub), 1), bool), scanned.reshape(len(ub), -1)], axis=1)
-            totals[row] += [wb @ v for v in _ray_volumes(ub, inside, radii, member)]
+            for k, v in enumerate(_ray_volumes(ub, inside, radii, member)):
+                totals[:, row, k] += np.bincount(replicate, weights=wb * v, minlength=len(rotations))
         tick()
     if not region.bounded:
-        totals[1] = totals[0]
-    return {method: (totals[0, k], totals[1, k]) for k, method in enumerate(METHODS)}
+        totals[:, 1] = totals[:, 0]
+    return totals
+
+
+def _mean(replicates: Array, bounded: bool) -> tuple[float, float]:
+    """(estimate, standard error) from the replicates' rows (V0, V_region): the mean of V0 without bounds,
+    else the ratio of the means V_region / V0 with the ratio estimator's standard error."""
+    v0, vr = replicates.T
+    if not bounded:
+        return float(v0.mean()), float(v0.std(ddof=1) / math.sqrt(len(v0)))
+    fraction = vr.mean() / v0.mean()
+    return float(fraction), float((vr - fraction * v0).std(ddof=1) / (math.sqrt(len(v0)) * v0.mean()))
 
 
 @dataclass(frozen=True)
@@ -242,7 +283,8 @@ class Volume:
     error: float
     of: str  # "sphere" or "V0"
     method: str  # "rays" or "set"
-    samples: int  # directions of the main quadrature
+    samples: int  # directions of the quadrature (all replicates)
+    seed: int  # of the replicates' rotations
     mu_min: float | None = None
     mu_max: float | None = None
 
@@ -256,13 +298,16 @@ def volume(
     method: str = "rays",
     samples: int = DEFAULT_SAMPLES,
     progress: Progress | None = None,
+    seed: int = 0,
 ) -> Volume:
     """V0 as a fraction of the sphere's volume (no bounds), or the dextrous part of W0 as a fraction of V0.
 
     `mu_min` in (0, 1) bounds lambda_min from below and `mu_max` > 1 bounds lambda_max from above
     (the isotropic point, all factors 1, is inside every such region). `method` is "rays" (the
     star-shaped part reached from p0 along rays, as the paper computed Table 2) or "set".
-    `samples` is about the number of ray directions (2 n^2, n Gauss-Legendre nodes).
+    `samples` is about the number of ray directions (REPLICATES x 2 n^2, n Gauss-Legendre nodes);
+    `seed` (0 to MAX_SEED) draws the replicates' rotations. The error bar is a 95% half-width (module
+    docstring).
     """
     region = Region(
         None if mu_min is None else in_interval("mu_min", mu_min, 0.0, 1.0),
@@ -271,21 +316,21 @@ def volume(
     one_of("method", method, METHODS)
     samples = integer("samples", samples, MIN_SAMPLES, MAX_SAMPLES)
     progress = callback("progress", progress)
-    n = max(4, round(math.sqrt(samples / 2)))
-    runs = ((n, SCAN), (n // 2, SCAN), (n, SCAN // 2))
-    blocks = [math.ceil(2 * k * k / _block(scan)) for k, scan in runs]
+    seed = integer("seed", seed, 0, MAX_SEED)
+    n = max(1, round(math.sqrt(samples / (2 * REPLICATES))))
+    rotations = _rotations(seed, REPLICATES)
+    scans = (SCAN, SCAN // 2)
+    total = sum(math.ceil(REPLICATES * 2 * n * n / _block(scan)) for scan in scans)
     done = 0
 
     def tick() -> None:
         nonlocal done
         done += 1
         if progress is not None:
-            progress(done, sum(blocks))
+            progress(done, total)
 
-    (v0, vr), *coarse = [_integrate(region, k, scan, tick)[method] for k, scan in runs]
-    e0 = sum(abs(v0 - c[0]) for c in coarse)
-    er = sum(abs(vr - c[1]) for c in coarse)
-    if not region.bounded:
-        return Volume(float(v0), float(e0), "sphere", method, 2 * n * n)
-    fraction = vr / v0
-    return Volume(float(fraction), float(er / v0 + fraction * e0 / v0), "V0", method, 2 * n * n, region.mu_min, region.mu_max)
+    fine, coarse = (_integrate(region, n, scan, rotations, tick)[:, :, METHODS.index(method)] for scan in scans)
+    fraction, standard_error = _mean(fine, region.bounded)
+    error = STUDENT_T * standard_error + abs(fraction - _mean(coarse, region.bounded)[0])
+    of = "V0" if region.bounded else "sphere"
+    return Volume(fraction, error, of, method, REPLICATES * 2 * n * n, seed, region.mu_min, region.mu_max)

@@ -38,7 +38,7 @@ VALID_CALLS = {
     design.criterion: dict(mu_min=0.5, mu_max=2.0),
     constants.value: dict(name="mu_star"),
     constants.constants: dict(digits=10),
-    workspace.volume: dict(mu_min=0.5, mu_max=None, method="set", samples=32, progress=None),
+    workspace.volume: dict(mu_min=0.5, mu_max=None, method="set", samples=32, progress=None, seed=3),
     sensitivity.prototype_design: dict(cube=200.0, mu=0.5),
     sensitivity.encoder_offset: dict(offset=1.0, joints="x", design=sensitivity.prototype_design()),
     certify.certify_transmission: dict(kind="prop1", mu_range=(Fraction(6, 10), Fraction(65, 100)), factor=Fraction(1),

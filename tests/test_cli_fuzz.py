@@ -40,7 +40,7 @@ VALID = {
     "indices": (["indices", "--json"], [("--rho-min", "0.5"), ("--rho-max", "1.2"), ("--L", "1")]),
     "constants": (["constants"], [("--digits", "12")]),
     "workspace volume": (["workspace", "volume", "--quiet"],
-                         [("--samples", "32"), ("--mu-min", "0.5"), ("--mu-max", "2"), ("--method", "rays")]),
+                         [("--samples", "32"), ("--mu-min", "0.5"), ("--mu-max", "2"), ("--method", "rays"), ("--seed", "7")]),
     "certify": (["certify", "--quiet"], [("--what", "constants")]),
     "certify --record": (["certify", "--quiet", "--what", "all"], [("--record", "certificate.json")]),
     "design --mu": (["design"], [("--cube", "200"), ("--mu", "0.5"), ("--strategy", "1")]),

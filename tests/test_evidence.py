@@ -7,6 +7,7 @@ import pytest
 
 from derivations import evidence
 from orthoglide_sym import sensitivity, workspace
+from tests import volume_reference
 
 COARSE = 512
 
@@ -42,11 +43,24 @@ def test_stored_error_bars_meet_the_targets():
 
 @pytest.mark.parametrize("key", [k for k, argv in evidence.commands().items() if argv[0] == "workspace"])
 def test_stored_volumes_agree_with_a_coarse_recomputation(key):
+    """Within twice the sum of the two 95% bars: one coarse run misses its own bar one time in twenty (the
+    bars' coverage is tested in test_workspace.py), twice the bar about one time in five hundred."""
     stored = _stored()[key]["result"]
     lo, hi, method, _ = _volume_arguments(evidence.commands()[key])
     coarse = workspace.volume(lo, hi, method, samples=COARSE)
-    assert abs(coarse.fraction - stored["fraction"]) <= coarse.error + stored["error"]
+    assert abs(coarse.fraction - stored["fraction"]) <= 2 * (coarse.error + stored["error"])
     assert (coarse.of, coarse.method) == (stored["of"], stored["method"])
+
+
+def test_stored_volumes_hold_the_independent_references():
+    """The stored volumes against tests/volume_references.json, computed without the runtime's quadrature: a bug
+    regenerated into evidence.json would show here. Within twice the 95% bar (4.7 standard errors: a 0.2% chance
+    each of a miss by chance) plus three sigmas of the reference."""
+    references = volume_reference.load()
+    for key, entry in _stored().items():
+        if key.startswith(("v0-rays", "v0-set", "table2-")):
+            reference = references["w0" if key.startswith("v0-") else key]
+            assert abs(entry["result"]["fraction"] - reference["fraction"]) <= 2 * entry["result"]["error"] + 3 * reference["sigma"], key
 
 
 @pytest.mark.parametrize("mm, joints", evidence.OFFSETS)

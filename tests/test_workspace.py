@@ -1,8 +1,10 @@
-"""Volumes of W0 and of the dextrous regions: error bars honest, rays vs set, an independent Monte Carlo."""
+"""Volumes of W0 and of the dextrous regions: error bars that cover independent references, rays vs set, an
+independent Monte Carlo."""
 
 import io
 import json
 
+import mpmath
 import numpy as np
 import pytest
 from orthoglide_sym.generated import jacobian as gj
@@ -12,20 +14,85 @@ from orthoglide_sym import workspace
 from orthoglide_sym.cli import main
 from orthoglide_sym.errors import InputError
 from orthoglide_sym.progress import Bar
+from tests import volume_reference
 
 COARSE, FINE = 512, workspace.DEFAULT_SAMPLES
+REFERENCES = volume_reference.load()
+# (region, method): every region in the rays reading, the set reading where an upper bound makes the two differ
+COVERED = [(name, "rays") for name in volume_reference.REGIONS] + [(name, "set") for name in ("table2-3", "table2-6", "mu-max-1.3")]
+SEEDS = range(12)
+COVERAGE_SAMPLES = 1024
 
 
-def _agree(a, b):
-    """Two estimates of one quantity agree within the sum of their stated error bars."""
-    return abs(a.fraction - b.fraction) <= a.error + b.error
+def _reference(name, method):
+    """(fraction, sigma) of the stored reference: of the sphere for W0, of V0 for a dextrous region."""
+    entry = REFERENCES["w0" if name == "w0" else f"{name}-{method}"]
+    return entry["fraction"], entry["sigma"]
+
+
+def _volume(name, method, **kwargs):
+    return workspace.volume(*volume_reference.REGIONS[name], method, **kwargs)
+
+
+def test_the_error_bars_cover_independent_references():
+    """The stated 95% half-widths, over 12 seeds at 1024 directions on every region: they cover the reference
+    (computed without the code under test, tests/volume_reference.py; its own error is a hundred times smaller)
+    at least 88% of the time in all (expected: 95%; 16 misses of 132 are 4 standard deviations above the expected 6.6),
+    at least 8 times of 12 on each region, and they are not inflated (the median miss is over a tenth of the bar).
+    Found: the default run of lambda <= 1.3 was 2.5 bars away from the reference (bars from a half-resolution grid)."""
+    covered, ratios, by_case = 0, [], {}
+    for name, method in COVERED:
+        reference, sigma = _reference(name, method)
+        results = [_volume(name, method, samples=COVERAGE_SAMPLES, seed=seed) for seed in SEEDS]
+        hits = sum(abs(r.fraction - reference) <= r.error + 3 * sigma for r in results)
+        by_case[f"{name}-{method}"] = hits
+        covered += hits
+        ratios += [abs(r.fraction - reference) / r.error for r in results]
+    total = len(COVERED) * len(SEEDS)
+    assert covered >= 0.88 * total and min(by_case.values()) >= 8, (covered, total, by_case)
+    assert np.median(ratios) > 0.1, np.median(ratios)
+
+
+@pytest.mark.parametrize("name, method", [("mu-max-1.3", "rays"), ("mu-max-1.3", "set"), ("w0", "rays")])
+def test_the_default_run_holds_the_reference(name, method):
+    """`orthoglide workspace volume --mu-max 1.3` (the default settings) within its bar of the reference."""
+    result = _volume(name, method)
+    reference, sigma = _reference(name, method)
+    assert abs(result.fraction - reference) <= result.error + 3 * sigma, (result, reference)
+    assert result.error < 2e-3 and result.samples == FINE
+
+
+def test_the_stored_references_are_reproduced_at_a_smaller_size():
+    """tests/volume_references.json is what the current reference code computes (another seed, 16 times fewer directions)."""
+    stored = json.loads(volume_reference.STORE.read_text(encoding="utf-8"))
+    assert stored["command"] == volume_reference.COMMAND
+    assert stored["settings"]["bands"] == volume_reference.BANDS and stored["settings"]["march"] == volume_reference.MARCH
+    assert stored["regions"] == {k: {"mu_min": lo, "mu_max": hi} for k, (lo, hi) in volume_reference.REGIONS.items()}
+    small = volume_reference.references(bands=volume_reference.BANDS // 16, seed=99)
+    assert set(small) == set(REFERENCES)
+    for key, value in small.items():
+        assert abs(value["fraction"] - REFERENCES[key]["fraction"]) <= 4 * (value["sigma"] + REFERENCES[key]["sigma"]), key
+
+
+def test_the_student_t_quantile():
+    """STUDENT_T is the two-sided 95% quantile of Student's t with REPLICATES - 1 degrees of freedom:
+    P(|T| <= t) = 1 - I_{nu / (nu + t^2)}(nu/2, 1/2)."""
+    nu, t = workspace.REPLICATES - 1, workspace.STUDENT_T
+    inside = 1 - mpmath.betainc(nu / 2, 0.5, 0, nu / (nu + t * t), regularized=True)
+    assert abs(inside - 0.95) < 1e-5
+
+
+def test_a_seed_gives_the_same_result_and_another_seed_another():
+    a, b, c = (workspace.volume(0.5, 2.0, samples=COARSE, seed=s) for s in (1, 1, 2))
+    assert a == b and a.fraction != c.fraction and a.seed == 1
 
 
 @pytest.mark.parametrize("method", workspace.METHODS)
-def test_v0_error_bars_are_honest(method):
+def test_v0_error_bars_shrink_to_the_target(method):
+    """The bars' honesty is the coverage test above; here their size: 28 times the directions, a bar at least
+    four times smaller (N^-3/4, for an integrand with jumps, gives 12), within the +-0.05 percentage points asked for."""
     coarse, fine = workspace.volume(method=method, samples=COARSE), workspace.volume(method=method, samples=FINE)
-    assert _agree(coarse, fine) and fine.error < coarse.error and fine.of == "sphere"
-    assert fine.error <= 5e-4  # the +-0.05 percentage points asked for, at the default resolution already
+    assert fine.error < coarse.error / 4 and fine.error <= 5e-4 and fine.of == "sphere"
 
 
 def test_v0_is_star_shaped_from_the_isotropic_point():
@@ -43,15 +110,6 @@ def test_v0_matches_an_independent_monte_carlo():
     mc, sigma = inside.mean(), inside.std() / np.sqrt(len(p))
     quadrature = workspace.volume(samples=FINE)
     assert abs(mc - quadrature.fraction) <= 4 * sigma + quadrature.error
-
-
-@pytest.mark.parametrize("bounds", [(0.5, 2.0), (None, 2.0), (1 / 3, None)])
-def test_dextrous_error_bars_are_honest(bounds):
-    lo, hi = bounds
-    for method in workspace.METHODS:
-        coarse = workspace.volume(lo, hi, method, samples=COARSE)
-        fine = workspace.volume(lo, hi, method, samples=2048)
-        assert _agree(coarse, fine) and fine.of == "V0" and 0 < fine.fraction < 1
 
 
 def test_rays_region_is_inside_the_set():
@@ -74,6 +132,8 @@ def test_tighter_bounds_give_smaller_regions():
         ({"mu_min": float("nan")}, "mu_min must be finite"),
         ({"method": "grid"}, "method must be one of"),
         ({"samples": 10}, "samples must be an integer"),
+        ({"seed": -1}, "seed must be an integer"),
+        ({"seed": 2**64}, "seed must be an integer"),
     ],
 )
 def test_volume_rejects_bad_arguments(kwargs, words):

@@ -22,10 +22,23 @@ def samples(text: str) -> int:
         ) from None
 
 
+def seed(text: str) -> int:
+    """An integer from 0 to MAX_SEED written in ASCII, for argparse (int() only)."""
+    try:
+        return integer("value", whole(text), 0, workspace.MAX_SEED)
+    except ValueError:  # InputError is one
+        raise argparse.ArgumentTypeError(f"expected an integer from 0 to 2^64 - 1, got {show(text)}") from None
+
+
+def _decimals(error: float) -> int:
+    """Decimals of a fraction shown with its error bar: at least 5, down to the bar's second significant digit."""
+    return max(5, 1 - math.floor(math.log10(error))) if error > 0 else 5
+
+
 def run(args: argparse.Namespace) -> None:
     mu_min = None if args.mu_min is None else in_interval("--mu-min", args.mu_min, 0.0, 1.0)
     mu_max = None if args.mu_max is None else in_interval("--mu-max", args.mu_max, 1.0, math.inf)
-    result = workspace.volume(mu_min, mu_max, args.method, args.samples, bar("volume", args.quiet))
+    result = workspace.volume(mu_min, mu_max, args.method, args.samples, bar("volume", args.quiet), args.seed)
     bounds = " and ".join(
         f"lambda {op} {value:g}" for op, value in ((">=", mu_min), ("<=", mu_max)) if value is not None
     )
@@ -33,8 +46,8 @@ def run(args: argparse.Namespace) -> None:
     of = "V0" if bounds else "the sphere's volume"
     reading = "the part reached from p0 along rays" if args.method == "rays" else "the whole set"
     text = (
-        f"{what} = {result.fraction:.5f} +- {result.error:.5f} of {of}\n"
-        f"({reading}; {result.samples} ray directions)"
+        f"{what} = {result.fraction:.{_decimals(result.error)}f} +- {result.error:.2g} of {of}\n"
+        f"({reading}; {result.samples} ray directions, seed {result.seed}; the error is a 95% half-width)"
     )
     emit(args, result.as_dict(), text)
 
@@ -47,6 +60,7 @@ def register(sub: Any) -> None:
     v.add_argument("--mu-max", type=number, metavar="B", help="upper bound on the transmission factors, > 1")
     v.add_argument("--method", choices=workspace.METHODS, default="rays", help="rays from p0 (the paper's, default) or the whole set")
     v.add_argument("--samples", type=samples, default=workspace.DEFAULT_SAMPLES, metavar="N", help="ray directions (default %(default)s)")
+    v.add_argument("--seed", type=seed, default=0, metavar="S", help="seed of the random rotations of the directions (default 0)")
     v.add_argument("--json", action="store_true")
     v.add_argument("--quiet", action="store_true", help="no progress bar")
     v.set_defaults(run=run)
