@@ -1,4 +1,4 @@
-"""Fuzzing the command line (issue "Hardening"): every subcommand meets bad input with exit status 2 and one
+"""Fuzzing the command line: every subcommand meets bad input with exit status 2 and one
 line on stderr naming the argument, never a traceback; exit 0 prints no NaN; pinned outputs are deterministic.
 
 Every run happens in a fresh temporary folder (so that --out and --record write nowhere else), with the slow
