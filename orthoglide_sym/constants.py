@@ -15,7 +15,7 @@ STORED_DIGITS = len(_gen.mu_star) - 2  # '0.' + digits
 
 def value(name: str) -> mpmath.mpf:
     """The constant `name` as an mpmath number at the stored precision."""
-    if name not in _gen.CONSTANTS:
+    if not isinstance(name, str) or name not in _gen.CONSTANTS:  # `in` would compare an array element-wise
         raise InputError(f"name must be one of the constants {', '.join(_gen.CONSTANTS)}; got {show(name)}")
     with mpmath.workdps(STORED_DIGITS + 5):
         return mpmath.mpf(getattr(_gen, name))
