@@ -2,7 +2,8 @@
 
 A verdict is never typed in: it is the outcome of a check in this module
 (`compare` for "printed form == derived form", `verdict_from` for statements
-checked some other way). The record is written to generated/claims.json.
+checked some other way), or `definition` for what the paper defines rather than
+claims. The record is written to generated/claims.json.
 """
 
 from __future__ import annotations
@@ -19,8 +20,9 @@ ERRATUM = "erratum"
 DOMAIN_RESTRICTED = "domain-restricted"
 NOT_REPRODUCED = "not-reproduced"
 PENDING = "pending"
-VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING)
-METHODS = ("symbolic", "numeric", "certified")
+DEFINITION = "definition"  # the paper defines, nothing to check: never counted as confirmed
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, DEFINITION)
+METHODS = ("symbolic", "numeric", "certified", "definition")
 
 NUMERIC_DIGITS = 50
 NUMERIC_TOLERANCE = mpmath.mpf(10) ** -40
@@ -52,6 +54,8 @@ class Claim:
             raise ValueError(f"{self.id}: an erratum needs its corrected form")
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
+        if (self.verdict == DEFINITION) != (self.method == "definition"):
+            raise ValueError(f"{self.id}: a definition has verdict and method 'definition', and only a definition has")
 
     def as_dict(self) -> dict[str, str | None]:
         return asdict(self)
@@ -97,7 +101,9 @@ def check_equal(
     First SymPy's simplify on the difference (an identity proof); when that does not
     close, evaluation of the difference at `points` rational points of `domain` with
     50 significant digits (a numeric check, tolerance 1e-40). A nonzero difference at
-    some point is a counterexample and is reported in the evidence.
+    some point is a counterexample and is reported in the evidence. Entries holding a
+    Max, Min or Piecewise (branches that simplify cannot settle) go straight to the
+    numeric check.
     """
     domain = domain or {}
     pm, dm = sp.Matrix([paper]) if not isinstance(paper, sp.MatrixBase) else paper, (
@@ -105,7 +111,11 @@ def check_equal(
     )
     if pm.shape != dm.shape:
         return Check(False, "symbolic", f"shapes differ: {pm.shape} vs {dm.shape}")
-    diff = (pm - dm).applyfunc(lambda e: sp.simplify(sp.radsimp(sp.simplify(e))))
+
+    def reduced(e: sp.Expr) -> sp.Expr:
+        return e if e.has(sp.Max, sp.Min, sp.Piecewise) else sp.simplify(sp.radsimp(sp.simplify(e)))
+
+    diff = (pm - dm).applyfunc(reduced)
     if all(e == 0 for e in diff):
         return Check(True, "symbolic", "identity: sympy.simplify(printed - derived) == 0")
     names = sorted(set().union(*(e.free_symbols for e in diff)), key=lambda s: s.name)
@@ -207,6 +217,25 @@ def verdict_from(
         domain=None if holds else holds_on,
         paper_latex=latex(paper),
         derived_latex=latex(derived),
+    )
+
+
+def definition(id: str, section: str, title: str, paper: str | sp.Basic, meaning: str | sp.Basic, *, evidence: str) -> Claim:
+    """Claim for a statement the paper makes by definition: recorded as a definition, not as a confirmed result.
+
+    `meaning` says what the definition amounts to in the derivations' terms; `evidence`, where it is used.
+    """
+    return Claim(
+        id=id,
+        section=section,
+        title=title,
+        paper=text(paper),
+        derived=text(meaning),
+        method="definition",
+        verdict=DEFINITION,
+        evidence=evidence,
+        paper_latex=latex(paper),
+        derived_latex=latex(meaning),
     )
 
 

@@ -110,6 +110,87 @@ def chi_of_limit(kind: str) -> sp.Expr:
     return sp.simplify(chi_of_coordinate(kind).subs(a, coordinate_of_limit(kind)))
 
 
+@cache
+def joint_of_chi(kind: str) -> sp.Expr:
+    """The x joint value (the one at the limit) of the point with parameter chi."""
+    _, rho = pose(kind)
+    return sp.simplify(rho[0].subs(a, coordinate_of_chi(kind)))
+
+
+@cache
+def limits(side: str) -> tuple[sp.Expr, sp.Expr]:
+    """The joint limits r of the '-' points (rho_min in (0, 1)) or of the '+' points (rho_max in (1, rho(P2))),
+    rho(P2) the flat singularity of the Q-axis (eq7-interval)."""
+    return (sp.Integer(0), sp.Integer(1)) if side == "-" else (sp.Integer(1), jacobian.qaxis_regular_rho_max())
+
+
+@cache
+def side_interval(kind: str, side: str) -> sp.Interval:
+    """The open chi interval swept by the point of `kind` as its limit r runs over `limits(side)`."""
+    ends = []
+    for k, end in enumerate(limits(side)):
+        value = sp.simplify(chi_of_limit(kind).subs(r, end))
+        ends.append(value if value.is_finite else sp.limit(chi_of_limit(kind), r, end, "+" if k == 0 else "-"))
+    return sp.Interval.open(min(ends), max(ends))
+
+
+def probe(interval: sp.Interval) -> sp.Rational:
+    """A rational point inside the open interval (which may be unbounded above)."""
+    lo, hi = interval.start, interval.end
+    mid = lo + 1 if hi == sp.oo else (lo + hi) / 2
+    return sp.nsimplify(sp.Rational(sp.N(mid, 15)))
+
+
+def zeros_inside(expr: sp.Expr, interval: sp.Interval, var: sp.Symbol = chi) -> list[sp.Expr]:
+    """The real zeros inside the open interval of the numerator of a rational function of `var` (exact root isolation)."""
+    numerator = sp.numer(sp.together(expr))
+    return [z for z in sp.real_roots(sp.Poly(numerator, var)) if interval.start < z < interval.end]
+
+
+def _without_abs(expr: sp.Expr, interval: sp.Interval) -> sp.Expr:
+    """expr with each |g(chi)| replaced by g or -g, g having one sign on the interval (no zero inside)."""
+
+    def resolve(g: sp.Expr) -> sp.Expr:
+        if zeros_inside(g, interval):
+            raise ArithmeticError(f"{g} changes sign on {interval}")
+        return g if g.subs(chi, probe(interval)) > 0 else -g
+
+    return expr.replace(sp.Abs, resolve)
+
+
+@cache
+def ordering_discriminant(kind: str) -> sp.Expr:
+    """Discriminant in sigma of the square-free characteristic polynomial: two distinct singular values meet only where it vanishes."""
+    numerator = sp.numer(sp.together(charpoly(kind)))
+    factors = [f for f, _ in sp.factor_list(numerator, sigma)[1] if sp.Poly(f, sigma).degree() > 0]
+    return sp.factor(sp.discriminant(sp.Poly(sp.prod(factors), sigma), sigma))
+
+
+@cache
+def singular_values_on(kind: str, side: str) -> tuple[sp.Expr, ...]:
+    """The distinct singular values at the '-' or '+' point of `kind`, in chi, ascending on `side_interval`.
+
+    The order is the same on the whole interval: the discriminant `ordering_discriminant` has no zero
+    inside it (checked here), so no two values cross; one rational probe then sorts them.
+    """
+    interval = side_interval(kind, side)
+    if zeros_inside(ordering_discriminant(kind), interval):
+        raise ArithmeticError(f"singular values at {kind}{side} cross on {interval}")
+    values = list(dict.fromkeys(_without_abs(v, interval) for v in singular_values_in_chi(kind)))
+    inside = probe(interval)
+    return tuple(sorted(values, key=lambda v: sp.N(v.subs(chi, inside), 30)))
+
+
+def smallest_singular_value(kind: str, side: str) -> sp.Expr:
+    """1/mu_max at the point: its smallest singular value (in chi)."""
+    return singular_values_on(kind, side)[0]
+
+
+def largest_singular_value(kind: str, side: str) -> sp.Expr:
+    """1/mu_min at the point: its largest singular value (in chi)."""
+    return singular_values_on(kind, side)[-1]
+
+
 # --------------------------------------------------------------------------------------------- claims
 
 

@@ -38,25 +38,19 @@ ZERO = {px: 0, py: 0, pz: 0}
 # Q-axis forms, from the general inverse Jacobian (5)
 
 
-@cache
-def qaxis_inverse_jacobian_in_chi() -> sp.Matrix:
-    """(5) at p = p(chi) (1,1,1), rho = rho(chi) (1,1,1) of Section 3.2: the matrix (7) in chi."""
-    _, p_of_chi, rho_of_chi = jacobian.qaxis_parametrisation()
-    point = {s: p_of_chi for s in P} | {s: rho_of_chi for s in RHO}
-    return sp.simplify(jacobian.inverse_jacobian().subs(point))
 
 
 @cache
 def qaxis_manipulability() -> sp.Expr:
     """eq. (8): w = sqrt(det(J^-1 J^-T)) on the Q-axis."""
-    M = qaxis_inverse_jacobian_in_chi()
+    M = jacobian.qaxis_inverse_jacobian_in_chi()
     return sp.simplify(sp.sqrt(sp.factor((M * M.T).det())))
 
 
 @cache
 def qaxis_eigen() -> tuple[tuple[sp.Expr, int, tuple[sp.Matrix, ...]], ...]:
     """Eigenvalues of the Q-axis J^-1 with multiplicity and eigenvectors, simple one first (Section 4.2)."""
-    found = [(sp.factor(v), k, tuple(vs)) for v, k, vs in qaxis_inverse_jacobian_in_chi().eigenvects()]
+    found = [(sp.factor(v), k, tuple(vs)) for v, k, vs in jacobian.qaxis_inverse_jacobian_in_chi().eigenvects()]
     return tuple(sorted(found, key=lambda e: e[1]))
 
 
@@ -81,7 +75,7 @@ def qaxis_condition_number() -> sp.Piecewise:
 @cache
 def manipulability_cubic() -> sp.Expr:
     """eq. (10): w(chi) = Delta as a polynomial; w = det J^-1 on the interval, where 1 + 2chi > 0."""
-    return sp.expand(qaxis_inverse_jacobian_in_chi().det() - Delta)
+    return sp.expand(jacobian.qaxis_inverse_jacobian_in_chi().det() - Delta)
 
 
 @cache
@@ -135,20 +129,26 @@ def condition_chi_range() -> tuple[sp.Expr, sp.Expr]:
 
 
 @cache
-def transmission_chi_range() -> tuple[sp.Expr, sp.Expr]:
-    """(chi1, chi2) with lambda_min <= factor <= lambda_max for both Q-axis factors (Section 4.3).
+def transmission_chi_ends() -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], ...]:
+    """(factor, lower end, upper end) for each Q-axis factor: lambda_min <= factor <= lambda_max on [lower, upper].
 
     Each factor is monotone on the interval (see `_direction`): an increasing one meets
-    lambda_min at its lower end, a decreasing one lambda_max; chi1 is the largest lower end.
+    lambda_min at its lower end, a decreasing one lambda_max.
     """
-    lower, upper = [], []
+    ends = []
     for factor in qaxis_transmission_factors():
         at_min, = sp.solve(sp.Eq(factor, lam_min), chi)
         at_max, = sp.solve(sp.Eq(factor, lam_max), chi)
         increasing = _direction(factor) > 0
-        lower.append(at_min if increasing else at_max)
-        upper.append(at_max if increasing else at_min)
-    return sp.Max(*lower), sp.Min(*upper)
+        ends.append((factor, at_min if increasing else at_max, at_max if increasing else at_min))
+    return tuple(ends)
+
+
+@cache
+def transmission_chi_range() -> tuple[sp.Expr, sp.Expr]:
+    """eq. (16) as derived: (chi1, chi2), chi1 the largest lower end of `transmission_chi_ends`, chi2 the smallest upper end."""
+    ends = transmission_chi_ends()
+    return sp.Max(*(lower for _, lower, _ in ends)), sp.Min(*(upper for _, _, upper in ends))
 
 
 @cache
@@ -257,7 +257,7 @@ def _eq9() -> Claim:
     hessian = sp.hessian(det, P).subs(ZERO).applyfunc(sp.simplify)
     curvatures = sorted(v for v, k in hessian.eigenvals().items() for _ in range(k))
     quadratic = sp.expand((P.T * hessian * P)[0] / 2)
-    excess = sp.factor(1 - qaxis_inverse_jacobian_in_chi().det())
+    excess = sp.factor(1 - jacobian.qaxis_inverse_jacobian_in_chi().det())
     below_one = sp.solve_univariate_inequality(excess > 0, chi, relational=False)
     on_axis = at_p0 == 1 and (INTERVAL - sp.FiniteSet(0)).is_subset(below_one)
     on_x_axis = sp.simplify(det.subs({py: 0, pz: 0}))
@@ -311,7 +311,7 @@ def _manipulability_root_claims() -> Iterator[Claim]:
         ),
         domain={phi: (sp.Rational(1, 10), 3)},
     )
-    w = qaxis_inverse_jacobian_in_chi().det()
+    w = jacobian.qaxis_inverse_jacobian_in_chi().det()
     sides = tuple(_direction(w, half) for half in HALVES)
     follow, how = _limits_follow()
     located = range1.is_subset(sp.Interval.open(sp.Rational(-1, 2), 0)) and range2.is_subset(sp.Interval.open(0, 1))
@@ -336,7 +336,7 @@ def _manipulability_root_claims() -> Iterator[Claim]:
 
 def _condition_claims() -> Iterator[Claim]:
     yield _eq11()
-    M = qaxis_inverse_jacobian_in_chi()
+    M = jacobian.qaxis_inverse_jacobian_in_chi()
     eigen = qaxis_eigen()
     positive = all(INTERVAL.is_subset(sp.solve_univariate_inequality(v > 0, chi, relational=False)) for v, _, _ in eigen)
     yield verdict_from(

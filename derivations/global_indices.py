@@ -17,16 +17,20 @@ import numpy as np
 import sympy as sp
 
 from . import critical_points as cp
-from . import jacobian, numeric, printed
-from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
+from . import cube, dexterity, jacobian, kinematics, numeric, printed, ranges
+from .claims import Claim, check_equal, compare, definition, rounds_to, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, chi
 
 SECTION = "5.2"
 r, mu = printed.r, printed.mu
 rho_min, rho_max = printed.rho_min, printed.rho_max
+lam_min, lam_max = printed.lam_min, printed.lam_max
 DIGITS = 60  # digits of the constants written to generated/constants.py
-SQRT_3_2 = sp.sqrt(sp.Rational(3, 2))
+UNIT_INTERVAL = sp.Interval.open(0, 1)  # 0 < mu < 1
+# the grid of mu on which the points binding the symmetric joint limits are found (mu* ~ 0.5387 lies between two nodes)
+SYMMETRIC_MU = tuple(sp.Rational(k, 40) for k in range(2, 39))
+POINTS = tuple(f"{kind}{side}" for side in "-+" for kind in cp.KINDS)  # Q-, R-, S- at rho_min; Q+, R+, S+ at rho_max
 
 
 # --------------------------------------------------------------------------- chi and mu at the points
@@ -46,8 +50,7 @@ def rho_q_of_chi() -> sp.Expr:
 @cache
 def rho_r_of_chi() -> sp.Expr:
     """Joint value rho_x of the R point with parameter chi."""
-    _, rho = cp.pose("R")
-    return sp.simplify(rho[0].subs(cp.a, cp.coordinate_of_chi("R")))
+    return cp.joint_of_chi("R")
 
 
 @cache
@@ -58,18 +61,17 @@ def chi_r() -> sp.Expr:
 
 @cache
 def point_mu() -> dict[str, sp.Expr]:
-    """Closed forms of the transmission factors that (31)-(34) use, from the derived singular values.
+    """The transmission factors that (31)-(34) use: 1/(largest or smallest singular value) at Q-, Q+, R-.
 
-    On the Q axis the singular values are 1 + 2chi (along the axis) and 1 - chi; chi > 0 at Q-
-    (rho_min < 1), chi < 0 at Q+. At R the smallest singular value is 1 - chi.
+    The singular values are the derived spectra of `critical_points` ordered on each side
+    (`critical_points.singular_values_on`), at chi = chi(rho) of the point.
     """
-    cq_min, cq_max = chi_q().subs(r, rho_min), chi_q().subs(r, rho_max)
+    cq_min, cq_max, cr_min = chi_q().subs(r, rho_min), chi_q().subs(r, rho_max), chi_r().subs(r, rho_min)
     return {
-        "Q-": 1 / (1 + 2 * cq_min),  # mu_min at Q-: largest singular value 1 + 2chi (chi > 0)
-        "Q+ min": 1 / (1 - cq_max),  # mu_min at Q+: largest singular value 1 - chi (chi < 0)
-        "Q+ max": 1 / (1 + 2 * cq_max),  # mu_max at Q+
-        "Q- max": 1 / (1 - cq_min),  # mu_max at Q-
-        "R- max": 1 / (1 - chi_r().subs(r, rho_min)),  # mu_max at R-: smallest singular value 1 - chi
+        "Q-": 1 / cp.largest_singular_value("Q", "-").subs(chi, cq_min),  # mu_min at Q-
+        "Q+ min": 1 / cp.largest_singular_value("Q", "+").subs(chi, cq_max),  # mu_min at Q+
+        "Q+ max": 1 / cp.smallest_singular_value("Q", "+").subs(chi, cq_max),  # mu_max at Q+
+        "R- max": 1 / cp.smallest_singular_value("R", "-").subs(chi, cr_min),  # mu_max at R-
     }
 
 
@@ -88,89 +90,225 @@ def face_diagonal_minimum(r_low: float, r_high: float) -> tuple[float, float]:
 
 # --------------------------------------------------------------------------- the curves and constants
 
+_c = sp.Symbol("c", real=True)  # the chi of the other point of a pair
+
+
+@cache
+def qq_pairing() -> sp.Expr:
+    """chi(Q+) as a function of chi = chi(Q-) where mu_min(Q-) = mu_min(Q+): the largest singular values equated and solved."""
+    plus, = sp.solve(sp.Eq(cp.largest_singular_value("Q", "+").subs(chi, _c), cp.largest_singular_value("Q", "-")), _c)
+    return plus
+
+
+@cache
+def rq_pairing() -> sp.Expr:
+    """chi(R-) as a function of chi = chi(Q+) where mu_max(R-) = mu_max(Q+): the smallest singular values equated and solved."""
+    minus, = sp.solve(sp.Eq(cp.smallest_singular_value("R", "-").subs(chi, _c), cp.smallest_singular_value("Q", "+")), _c)
+    return minus
+
 
 @cache
 def qq_curve() -> tuple[sp.Expr, sp.Expr]:
-    """(28a): mu_min(Q-) = mu_min(Q+) with chi = chi(Q-) > 0 gives chi(Q+) = -2chi."""
-    return rho_q_of_chi(), rho_q_of_chi().subs(chi, -2 * chi)
+    """(28a): (rho(Q-), rho(Q+)) along mu_min(Q-) = mu_min(Q+), chi = chi(Q-)."""
+    return rho_q_of_chi(), rho_q_of_chi().subs(chi, qq_pairing())
 
 
 @cache
 def rq_curve() -> tuple[sp.Expr, sp.Expr]:
-    """(30a): mu_max(R-) = mu_max(Q+) with chi = chi(Q+) < 0 gives chi(R-) = -2chi."""
-    return sp.simplify(rho_r_of_chi().subs(chi, -2 * chi)), rho_q_of_chi()
+    """(30a): (rho(R-), rho(Q+)) along mu_max(R-) = mu_max(Q+), chi = chi(Q+)."""
+    return sp.simplify(rho_r_of_chi().subs(chi, rq_pairing())), rho_q_of_chi()
+
+
+def _resolved(expr: sp.Expr) -> sp.Expr:
+    """A Max or Min of two expressions in mu, written for 0 < mu < 1: the one that wins there, or a Piecewise split
+    at the zeros of their difference (exact root isolation; one probe on each side)."""
+    if not isinstance(expr, (sp.Max, sp.Min)):
+        return expr
+    first, second = expr.args
+    cuts = sorted(cp.zeros_inside(first - second, UNIT_INTERVAL, mu))
+    ends = [sp.Integer(0), *cuts, sp.Integer(1)]
+    pieces = []
+    for lo, hi in zip(ends, ends[1:]):
+        probe = {mu: (lo + hi) / 2}
+        first_wins = (first.subs(probe) > second.subs(probe)) == isinstance(expr, sp.Max)
+        pieces.append((sp.simplify(first if first_wins else second), mu <= hi if hi != 1 else True))
+    return pieces[0][0] if len(pieces) == 1 else sp.Piecewise(*pieces)
+
+
+@cache
+def symmetric_chi_range() -> tuple[sp.Expr, sp.Expr]:
+    """The Q-axis technique for the bounds [mu, 1/mu]: the derived (16) at lambda_min = mu, lambda_max = 1/mu, on 0 < mu < 1."""
+    symmetric = {lam_min: mu, lam_max: 1 / mu}
+    chi1, chi2 = (e.subs(symmetric) for e in dexterity.transmission_chi_range())
+    return _resolved(chi1), _resolved(chi2)
+
+
+def _numeric_limit(point: str, index: int, grid: np.ndarray) -> np.ndarray:
+    """The joint limit r nearest the isotropic r = 1 at which the singular value `index` of `point` leaves [mu, 1/mu],
+    for each mu of `grid` (its far end of `critical_points.limits` where it never does): a scan, then bisection."""
+    kind, side = point[0], point[1]
+    far = float(cp.limits(side)[0 if side == "-" else 1])
+    value = sp.lambdify(r, cp.singular_values_on(kind, side)[index].subs(chi, cp.chi_of_limit(kind)), "numpy")
+
+    def outside(t: np.ndarray, m: np.ndarray) -> np.ndarray:
+        v = np.broadcast_to(value(1 + (far - 1) * t), np.shape(t))
+        return (v < m) | (v > 1 / m)
+
+    t = np.linspace(0, 1, 1001)[1:-1]
+    hits = outside(t[:, None], grid[None, :])
+    limits = np.full(len(grid), far)
+    for j in np.flatnonzero(hits.any(axis=0)):
+        k = int(hits[:, j].argmax())
+        a, b = (t[k - 1] if k else 0.0), t[k]
+        for _ in range(60):
+            a, b = (a, (a + b) / 2) if outside(np.array([(a + b) / 2]), grid[j : j + 1])[0] else ((a + b) / 2, b)
+        limits[j] = 1 + (far - 1) * b
+    return limits
+
+
+@cache
+def symmetric_candidates() -> dict[tuple[str, int], np.ndarray]:
+    """Necessary joint limits for [mu, 1/mu] over W_rho, one per singular value of each critical point, on SYMMETRIC_MU.
+
+    Every point Q-, R-, S- (Q+, R+, S+) lies in W_rho, so each of its singular values must stay in
+    [mu, 1/mu]: that bounds rho_min from below (rho_max from above). A search over the whole W_rho
+    then shows that the binding ones suffice (claims eq36a, eq36b, corollary).
+    """
+    grid = np.array([float(m) for m in SYMMETRIC_MU])
+    return {(point, k): _numeric_limit(point, k, grid) for point in POINTS for k in range(len(cp.singular_values_on(point[0], point[1])))}
+
+
+@cache
+def symmetric_binding() -> dict[str, tuple[tuple[str, int], ...]]:
+    """For rho_min ('-') and rho_max ('+'), the candidate of `symmetric_candidates` that binds at each mu of SYMMETRIC_MU."""
+    candidates = symmetric_candidates()
+    binding = {}
+    for side, pick in (("-", np.argmax), ("+", np.argmin)):
+        keys = [k for k in candidates if k[0][1] == side]
+        table = np.stack([candidates[k] for k in keys])
+        binding[side] = tuple(keys[int(j)] for j in pick(table, axis=0))
+    return binding
+
+
+def _closed_limit(point: str, index: int) -> sp.Expr:
+    """The candidate joint limit of `point`'s singular value `index` in closed form: at Q from the ends of the derived (16),
+    elsewhere the root of value(chi) = mu (a value below 1) or 1/mu (above 1) in the point's chi interval; then rho of the point."""
+    kind, side = point[0], point[1]
+    value = cp.singular_values_on(kind, side)[index]
+    interval = cp.side_interval(kind, side)
+    if kind == "Q":
+        factor, lower, upper = next(e for e in dexterity.transmission_chi_ends() if sp.simplify(e[0] * value - 1) == 0)
+        ends = [(upper if side == "-" else lower).subs({lam_min: mu, lam_max: 1 / mu})]
+    else:
+        bound = mu if value.subs(chi, cp.probe(interval)) < 1 else 1 / mu
+        ends = sp.solve(sp.Eq(value, bound), chi)
+    grid = [m for m, key in zip(SYMMETRIC_MU, symmetric_binding()[side]) if key == (point, index)]
+    at = {mu: grid[len(grid) // 2]}
+    end = next(e for e in ends if interval.start < e.subs(at) < interval.end)
+    return sp.simplify(cp.joint_of_chi(kind).subs(chi, end))
 
 
 @cache
 def symmetric_limits() -> dict[str, sp.Expr]:
-    """Joint limits for the symmetric specification over W_rho, as derived (compare (36a), (36b))."""
-    return {
-        # Q+: mu_max = 1/(1+2chi) <= 1/mu and mu_min = 1/(1-chi) >= mu; the first binds (see eq36a claim)
-        "Q+": sp.simplify(rho_q_of_chi().subs(chi, (mu - 1) / 2)),
-        # Q-: mu_min = 1/(1+2chi) >= mu
-        "Q-": sp.simplify(rho_q_of_chi().subs(chi, (1 / mu - 1) / 2)),
-        # R-: mu_max = 1/(1-chi) <= 1/mu
-        "R-": sp.simplify(rho_r_of_chi().subs(chi, 1 - mu)),
-    }
+    """The joint limits for [mu, 1/mu] over W_rho in closed form, one per point that binds somewhere on SYMMETRIC_MU
+    (compare (36a), (36b)); each agrees with its numeric candidate at the nodes where it binds."""
+    limits, values = {}, symmetric_candidates()
+    for side in "-+":
+        for point, index in dict.fromkeys(symmetric_binding()[side]):
+            if point in limits:
+                raise ArithmeticError(f"two singular values of {point} bind the symmetric limits")
+            limits[point] = _closed_limit(point, index)
+            f = sp.lambdify(mu, limits[point], "numpy")
+            nodes = [j for j, key in enumerate(symmetric_binding()[side]) if key == (point, index)]
+            if any(abs(f(float(SYMMETRIC_MU[j])) - values[(point, index)][j]) > 1e-9 for j in nodes):
+                raise ArithmeticError(f"the closed form of the {point} limit misses its numeric candidate")
+    return limits
+
+
+def symmetric_rho_bounds() -> tuple[sp.Expr, sp.Expr]:
+    """(rho_min, rho_max) for [mu, 1/mu] over W_rho: the largest lower and the smallest upper limit of `symmetric_limits`."""
+    lim = symmetric_limits()
+    return sp.Max(*(v for k, v in lim.items() if k[1] == "-")), sp.Min(*(v for k, v in lim.items() if k[1] == "+"))
 
 
 @cache
 def mu_star_polynomial() -> sp.Poly:
-    """The minimal polynomial of mu*: the irreducible factor of (Q- bound)^2 - (R- bound)^2 that vanishes there."""
-    lim = symmetric_limits()
-    numerator = sp.numer(sp.together(lim["Q-"] ** 2 - lim["R-"] ** 2))
-    difference = sp.lambdify(mu, lim["Q-"] - lim["R-"], "mpmath")
+    """The minimal polynomial of mu*: the irreducible factor of (first bound)^2 - (second bound)^2 of the two binding
+    rho_min limits that vanishes where they meet unsquared."""
+    first, second = (v for k, v in symmetric_limits().items() if k[1] == "-")
+    numerator = sp.numer(sp.together(first**2 - second**2))
+    difference = sp.lambdify(mu, first - second, "mpmath")
     for factor, _ in sp.factor_list(sp.Poly(sp.expand(numerator), mu))[1]:
-        if any(z.is_real and 1 / sp.Integer(3) < z < 1 and abs(difference(z)) < 1e-12 for z in sp.Poly(factor, mu).nroots(n=30)):
+        if any(z.is_real and 0 < z < 1 and abs(difference(z)) < 1e-12 for z in sp.Poly(factor, mu).nroots(n=30)):
             return sp.Poly(factor, mu)
-    raise ArithmeticError("the Q- and R- bounds of (36b) do not meet in (1/3, 1)")
+    raise ArithmeticError("the binding rho_min limits of (36b) do not meet in (0, 1)")
+
+
+@cache
+def regular_rho_max() -> sp.Expr:
+    """W_rho = [rho_min, rho_max]^3 (rho_min <= 1) is singularity-free iff rho_max is below this (claim sec5.2-singular-free):
+    the root c2 of G(c2, c2, c2) = 1, G the existence function of the region R_L of (4), u_i = rho_i^2."""
+    return sp.sqrt(_singular_free_corner()[2][0])
+
+
+@cache
+def _singular_free_corner() -> tuple[sp.Expr, sp.Expr, list[sp.Expr]]:
+    """(G in u_i = rho_i^2, G at the corner u = (c2, c2, c2), the roots c2 of G = 1 there)."""
+    u = sp.symbols("u1:4", positive=True)
+    c2 = sp.Symbol("c2", positive=True)
+    margin = sp.together(kinematics.existence_margin().subs(L, 1).subs({rho: sp.sqrt(v) for rho, v in zip(RHO, u)}))
+    G = sp.factor(1 - margin)  # R_L is G <= 1, eq4-region
+    corner = sp.simplify(G.subs(dict.fromkeys(u, c2)))
+    return G, corner, sp.solve(sp.Eq(corner, 1), c2)
 
 
 @cache
 def strategy1_threshold() -> sp.Expr:
-    """mu at which strategy 1's upper joint limit 1 + p(Q+) reaches sqrt(3/2) (Section 5.3), in closed form."""
-    p_of_chi = jacobian.qaxis_parametrisation()[1].subs(L, 1)
-    roots = sp.solve(sp.Eq(1 + p_of_chi.subs(chi, (mu - 1) / 2), SQRT_3_2), mu)
+    """mu at which strategy 1's upper joint limit, the cube's upper joint end at p(Q+) (eq. 39), reaches `regular_rho_max`."""
+    chi1, _ = symmetric_chi_range()
+    p_plus = jacobian.qaxis_parametrisation()[1].subs(L, 1).subs(chi, chi1)
+    roots = sp.solve(sp.Eq(cube.joint_range()[1].subs(cube.p_hi, p_plus), regular_rho_max()), mu)
     return next(sp.radsimp(e) for e in roots if 0 < sp.N(e) < 1)
 
 
 @cache
 def constants() -> dict[str, tuple[mpmath.mpf, str]]:
     """Every named constant of Sections 5.2-5.3 at DIGITS digits, with the equation it solves."""
+    low, high = symmetric_rho_bounds()
+    first, second = (v for k, v in symmetric_limits().items() if k[1] == "-")
     with mpmath.workdps(DIGITS + 15):
         coefficients = [mpmath.mpf(int(c)) for c in mu_star_polynomial().all_coeffs()]
         roots = mpmath.polyroots(coefficients, maxsteps=200, extraprec=200)
-        lim = {k: sp.lambdify(mu, v, modules="mpmath") for k, v in symmetric_limits().items()}
-        # squaring admits a root where the Q- bound is negative (mu < 1/3): keep the one where the bounds meet unsquared
+        a, b, lower, upper = (sp.lambdify(mu, v, modules="mpmath") for v in (first, second, low, high))
+        # squaring admits a root where one bound is negative: keep the one where the bounds meet unsquared
         star = next(
             mpmath.re(z)
             for z in roots
-            if abs(mpmath.im(z)) < mpmath.mpf(10) ** -DIGITS and abs(lim["Q-"](mpmath.re(z)) - lim["R-"](mpmath.re(z))) < mpmath.mpf(10) ** -DIGITS
+            if abs(mpmath.im(z)) < mpmath.mpf(10) ** -DIGITS and abs(a(mpmath.re(z)) - b(mpmath.re(z))) < mpmath.mpf(10) ** -DIGITS
         )
         s_top, r_top, q_top = (sp.lambdify(r, _largest(kind), modules="mpmath") for kind in ("S", "R", "Q"))
         rho_sr = mpmath.findroot(lambda x: s_top(x) - r_top(x), mpmath.mpf("0.11"))
         rho_rq = mpmath.findroot(lambda x: r_top(x) - q_top(x), mpmath.mpf("0.22"))
         threshold = sp.N(strategy1_threshold(), DIGITS + 15)
+        meet = " and ".join(k for k in symmetric_limits() if k[1] == "-")
         return {
-            "mu_star": (star, f"root of {text(mu_star_polynomial().as_expr())} = 0 where the Q- and R- bounds of (36b) meet (not squared)"),
+            "mu_star": (star, f"root of {text(mu_star_polynomial().as_expr())} = 0 where the {meet} bounds of (36b) meet (not squared)"),
             "rho_SR": (rho_sr, "largest singular value at S- equals that at R- (the point formulas (26), (22))"),
-            "rho_RQ": (rho_rq, "largest singular value at R- (22) equals 1 + 2chi at Q- (7)"),
+            "rho_RQ": (rho_rq, "largest singular value at R- (22) equals that at Q- (7)"),
             "mu_min_at_rho_SR": (1 / s_top(rho_sr), "1/lambda_max at S- for rho_min = rho_SR"),
             "mu_min_at_rho_RQ": (1 / r_top(rho_rq), "1/lambda_max at R- for rho_min = rho_RQ"),
-            "rho_min_at_mu_star": (lim["R-"](star), "mu*/sqrt(mu*^2 - 2mu* + 2), eq. (36b) at mu*"),
-            "rho_max_at_mu_star": (lim["Q+"](star), "(3 - mu*)/sqrt(2mu*^2 - 4mu* + 6), eq. (36a) at mu*"),
+            "rho_min_at_mu_star": (lower(star), f"{text(low)}, eq. (36b) at mu*"),
+            "rho_max_at_mu_star": (upper(star), f"{text(high)}, eq. (36a) at mu*"),
             "mu_strategy1_singular": (
                 mpmath.mpf(str(threshold)),
-                f"{text(strategy1_threshold())}: strategy 1's rho_max = 1 + p(Q+) reaches sqrt(3/2), Section 5.3",
+                f"{text(strategy1_threshold())}: strategy 1's rho_max = 1 + p(Q+) reaches {text(regular_rho_max())}, Section 5.3",
             ),
         }
 
 
 def _largest(kind: str) -> sp.Expr:
-    """The largest singular value at the '-' point of `kind` as a function of r (from the derived spectra)."""
-    values = [v.subs(chi, cp.chi_of_limit(kind)) for v in cp.singular_values_in_chi(kind)]
-    probe = {v: sp.N(v.subs(r, sp.Rational(1, 5)), 20) for v in values}
-    return max(values, key=lambda v: probe[v])
+    """The largest singular value at the '-' point of `kind` as a function of r (from the derived, ordered spectra)."""
+    return cp.largest_singular_value(kind, "-").subs(chi, cp.chi_of_limit(kind))
 
 
 def digits(value: mpmath.mpf, n: int) -> str:
@@ -200,9 +338,11 @@ def _against_printed(printed_values: dict[str, str]) -> tuple[list[str], bool]:
 
 
 def _claims_27() -> Iterator[Claim]:
-    # (a) which singular value is critical at Q-/Q+: on (0,1) resp. (1, sqrt(3/2))
-    at_minus = sp.N((1 + 2 * chi_q()).subs(r, sp.Rational(1, 2))) > sp.N((1 - chi_q()).subs(r, sp.Rational(1, 2)))
-    at_plus = sp.N((1 - chi_q()).subs(r, sp.Rational(6, 5))) > sp.N((1 + 2 * chi_q()).subs(r, sp.Rational(6, 5)))
+    # (a) which singular value is critical at Q-/Q+: the largest on each side, numbered as the paper numbers the
+    # eigenvalues of Section 4.2 (lambda_1 = 1 + 2chi, lambda_2 = 1 - chi)
+    numbering = printed.EQ12_EIGENVALUES
+    largest = {point: cp.largest_singular_value("Q", point[1]) for point in ("Q-", "Q+")}
+    subscripts = {point: next(k + 1 for k, e in enumerate(numbering) if sp.simplify(e - v) == 0) for point, v in largest.items()}
     # (b) are R- and S- the minimisers on their regions? 1-D searches along the symmetric edge and face diagonal
     rows, worst = [], (0.0, None)
     for lo in (0.05, 0.15, 0.2):
@@ -232,26 +372,32 @@ def _claims_27() -> Iterator[Claim]:
     rows.append(f"scan of rho_min in [0.01, 0.3] (step 0.01): the minimum over W_rho is the vertex Q- from rho_min ~ {joins} "
                 f"(not rho_RQ), and the face-diagonal minimum gives way to the edge minimum from rho_min ~ {switch} (not rho_SR); see tests")
     points_are_minima = worst[0] < 1e-10
-    holds = at_minus == (printed.EQ27_SUBSCRIPTS["Q-"] == 1) and at_plus == (printed.EQ27_SUBSCRIPTS["Q+"] == 2) and points_are_minima
+    holds = all(subscripts[k] == printed.EQ27_SUBSCRIPTS[k] for k in subscripts) and points_are_minima
     yield verdict_from(
         "eq27",
         SECTION,
         "Global mu_min over W_rho: piecewise over the critical points S-, R-, Q-, Q+",
         "; ".join(f"1/lambda_{printed.EQ27_SUBSCRIPTS[k]}({k}) on rho_min in {v}" for k, v in printed.EQ27_REGIONS.items()),
-        "mu_min = 1/(1+2chi) at Q- (lambda_1), 1/(1-chi) at Q+ (lambda_2); below rho_RQ the minimum lies on the edge "
-        "rho_i = rho_j = rho_min or the face diagonal rho_i = rho_min, rho_j = rho_k, not at R-, S-",
+        "; ".join(f"mu_min = 1/({text(v)}) at {k} (lambda_{subscripts[k]})" for k, v in largest.items())
+        + "; below rho_RQ the minimum lies on the edge rho_i = rho_j = rho_min or the face diagonal rho_i = rho_min, "
+        "rho_j = rho_k, not at R-, S-",
         holds=holds,
         method="numeric",
         corrected=(
-            "Q- row: 1/lambda_1(Q-) (lambda_1 = 1 + 2chi is the largest singular value there, chi > 0); Q+ row: 1/lambda_2(Q+) "
-            "(1 - chi is the largest, chi < 0). S- and R- rows: the minimum is attained on the face diagonal through S- "
+            "; ".join(f"{k} row: 1/lambda_{subscripts[k]}({k}) (lambda_{subscripts[k]} = {text(v)} is the largest singular value there)"
+                      for k, v in largest.items())
+            + ". S- and R- rows: the minimum is attained on the face diagonal through S- "
             "and on the edge through R-, at points off the paper's S- and R- (largest shortfall "
             f"{worst[0]:.4g} at rho_min = {worst[1]})"
         ),
         evidence=(
-            f"at Q- (r = 1/2) 1 + 2chi > 1 - chi is {at_minus}; at Q+ (r = 6/5) 1 - chi > 1 + 2chi is {at_plus}: the printed "
-            "subscripts of the Q rows are swapped (as is the 'respectively' in the text defining phi_QQ; (28a) itself uses the "
-            "right pairing). Search (dense scan + golden section, double precision) along the symmetric curves of the joint box (rho_max = 1.2): "
+            "the derived singular values at Q, ordered on chi in (0, 1) (Q-) and (-1/2, 0) (Q+): "
+            + "; ".join(f"{k}: {text(cp.singular_values_on('Q', k[1]))}, largest lambda_{subscripts[k]}" for k in largest)
+            + " (numbered as Section 4.2 numbers the eigenvalues); printed subscripts "
+            + ", ".join(f"{k}: {printed.EQ27_SUBSCRIPTS[k]}" for k in largest)
+            + (" (as is the 'respectively' in the text defining phi_QQ; (28a) itself uses the "
+            "right pairing)" if any(subscripts[k] != printed.EQ27_SUBSCRIPTS[k] for k in largest) else "")
+            + ". Search (dense scan + golden section, double precision) along the symmetric curves of the joint box (rho_max = 1.2): "
             + "; ".join(rows)
             + f". Singular values at Q in chi: {text(cp.singular_values_in_chi('Q'))}"
         ),
@@ -298,7 +444,11 @@ def _curve_claims() -> Iterator[Claim]:
         "phi_QQ in parametric form (mu_min at Q- equals mu_min at Q+)",
         sp.Matrix([printed.EQ28A[0], printed.EQ28A[1]]),
         sp.Matrix([lo_q, hi_q]),
-        derivation="1/(1+2chi(Q-)) = 1/(1-chi(Q+)) gives chi(Q+) = -2chi(Q-); rho = rho(chi) of Section 3.2",
+        derivation=(
+            f"the largest singular values {text(cp.largest_singular_value('Q', '-'))} at Q- (chi > 0) and "
+            f"{text(cp.largest_singular_value('Q', '+'))} at Q+ equated and solved: chi(Q+) = {text(sp.simplify(qq_pairing()))}; "
+            "rho = rho(chi) of Section 3.2"
+        ),
         domain={chi: (0, sp.Rational(1, 4))},
     )
     yield c28a
@@ -314,7 +464,11 @@ def _curve_claims() -> Iterator[Claim]:
         "phi_RQ in parametric form (mu_max at R- equals mu_max at Q+)",
         sp.Matrix([printed.EQ30A[0], printed.EQ30A[1]]),
         sp.Matrix([lo_r, hi_r]),
-        derivation="1/(1-chi(R-)) = 1/(1+2chi(Q+)) gives chi(R-) = -2chi(Q+); rho_R(chi), rho_Q(chi) from the poses",
+        derivation=(
+            f"the smallest singular values {text(cp.smallest_singular_value('R', '-'))} at R- and "
+            f"{text(cp.smallest_singular_value('Q', '+'))} at Q+ (chi < 0) equated and solved: chi(R-) = {text(rq_pairing())}; "
+            "rho_R(chi), rho_Q(chi) from the poses"
+        ),
         domain={chi: (-sp.Rational(1, 2), 0)},
     )
     yield _explicit_curve_claim(
@@ -323,54 +477,56 @@ def _curve_claims() -> Iterator[Claim]:
         tuple(reversed(printed.EQ30A[2])), printed.EQ30_ENDS, printed.EQ30_MU,
         "chi = chi(Q+) as a function of rho_max substituted into rho_min(chi)^2 of (30a)",
     )
-    # (29): mu_max is attained at R- or Q+: compare the closed forms with a search along all symmetric curves
+    # (29): mu_max is attained at R- or Q+: compare the closed forms with a search over the whole joint box
     rows, worst = [], 0.0
+    mus = point_mu()
     for lo, hi in ((0.2, 1.05), (0.5, 1.15), (0.8, 1.1), (0.3, 1.2)):
-        closed = max(float(sp.N(point_mu()["R- max"].subs(rho_min, lo), 30)), float(sp.N(point_mu()["Q+ max"].subs(rho_max, hi), 30)))
-        found = max(numeric.curve_extreme(name, lo, hi, "max")[0] for name in numeric.CURVES)
-        worst = max(worst, (found - closed) / closed)
-        rows.append(f"({lo}, {hi}): closed form {closed:.10f}, search {found:.10f}")
+        closed = max(float(sp.N(mus["R- max"].subs(rho_min, lo), 30)), float(sp.N(mus["Q+ max"].subs(rho_max, hi), 30)))
+        found = ranges.transmission(numeric.Box(lo, hi)).high
+        worst = max(worst, abs(float(found) - closed) / closed)
+        rows.append(f"({lo}, {hi}): closed form {closed:.10f}, whole box {float(found):.10f} at {tuple(round(v, 6) for v in found.where)}")
     yield verdict_from(
         "eq29",
         SECTION,
         "Global mu_max over W_rho: 1/lambda_1 at R- below phi_RQ, at Q+ above",
         "mu_max = 1/lambda_1(R-) for rho_max in ]1, phi_RQ(rho_min)], 1/lambda_1(Q+) above",
-        "max(1/(1 - chi(R-)), 1/(1 + 2chi(Q+)))",
-        holds=worst < 1e-10,
+        f"max({text(mus['R- max'])}, {text(mus['Q+ max'])})",
+        holds=worst < 1e-9,
         method="numeric",
         evidence=(
-            "search (double precision) along the symmetric edges, face diagonals and the mixed edge (rho_min, rho_max, t) of the "
-            "joint box never exceeds the larger of the two closed forms: " + "; ".join(rows) + f" (largest relative excess {worst:.3g}); "
-            "the whole of W_rho is searched by brute force in tests/test_indices.py"
+            f"{ranges.SEARCH} agrees with the larger of the two closed forms (1/smallest singular value at R-, Q+): "
+            + "; ".join(rows) + f" (largest relative difference {worst:.3g}); brute force over W_rho in tests/test_indices.py"
         ),
     )
 
 
 def _singular_free_claim() -> Claim:
     """W_rho is free of the parallel singularity iff rho_max < sqrt(3/2) (for rho_min <= 1 <= rho_max)."""
-    u = sp.symbols("u1:4", positive=True)  # u_i = rho_i^2
-    c2 = sp.symbols("c2", positive=True)  # rho_max^2
-    G = (sum(u) - 4) * sum(1 / v for v in u)  # the existence region R_L is G <= 1, eq4-region
+    G, corner, threshold = _singular_free_corner()
+    u = sorted(G.free_symbols, key=lambda s: s.name)  # u_i = rho_i^2
     region_ok = sp.simplify(printed.EQ4_REGION.subs(L, 1) - G.subs({v: rho**2 for v, rho in zip(u, RHO)})) == 0
     slope = sp.simplify(sp.diff(G, u[0]) - (sum(1 / v for v in u) - (sum(u) - 4) / u[0] ** 2)) == 0
-    corner = sp.simplify(G.subs(dict.fromkeys(u, c2)))
-    threshold = sp.solve(sp.Eq(corner, 1), c2)
-    # on {sum u >= 4} inside (0, 3/2]^3 every u_i >= 1, so dG/du_i >= 3/(3/2) - (3*3/2 - 4)/1 = 3/2 > 0
-    slope_floor = sp.Rational(3, 1) / sp.Rational(3, 2) - (3 * sp.Rational(3, 2) - 4)
-    holds = threshold == [sp.Rational(3, 2)] and slope_floor > 0 and region_ok and slope
+    c2 = threshold[0] if len(threshold) == 1 else None
+    # on {sum u >= 4} inside (0, c2]^3 every u_i >= 4 - 2 c2, so dG/du_i >= 3/c2 - (3 c2 - 4)/(4 - 2 c2)^2
+    slope_floor = 3 / c2 - (3 * c2 - 4) / (4 - 2 * c2) ** 2 if c2 is not None else sp.Integer(-1)
+    on_axis = c2 is not None and sp.simplify(sp.sqrt(c2) - jacobian.qaxis_regular_rho_max()) == 0
+    holds = c2 == sp.Rational(3, 2) and slope_floor > 0 and region_ok and slope and on_axis
     return verdict_from(
         "sec5.2-singular-free",
         SECTION,
         "The joint-limit rectangle [0, 1] x [1, sqrt(1.5)] gives singularity-free W_rho",
         "allowable joint limits (rho_min, rho_max) in [0, 1] x [1, sqrt(1.5)] for a singularity-free workspace",
-        f"W_rho meets the parallel singularity iff rho_max >= sqrt(3/2): G = {text(G)} (u_i = rho_i^2) is largest at the corner, G = {text(corner)}",
+        f"W_rho meets the parallel singularity iff rho_max >= {text(regular_rho_max())}: G = {text(G)} (u_i = rho_i^2) is largest "
+        f"at the corner, G = {text(corner)}",
         holds=holds,
         method="symbolic",
         evidence=(
-            "R_L of eq. (4) is G <= 1 with G = (sum u - 4) sum 1/u. G > 0 needs sum u > 4, which inside u_i <= 3/2 forces "
-            f"every u_i >= 1; there dG/du_i = sum 1/u - (sum u - 4)/u_i^2 >= 2 - 1/2 = {text(slope_floor)} > 0, so G increases "
-            f"in each coordinate and is largest at u = (c2, c2, c2), where G = {text(corner)} = 1 exactly at c2 = {text(threshold)}. "
-            "So the box [rho_min, rho_max]^3 (rho_max <= sqrt(3/2)) meets G = 1 only if rho_max = sqrt(3/2), on the Q-axis point P2"
+            "R_L of eq. (4) is G <= 1 with G = 1 - (B^2 - 4AC)/B^2 from the derived (4) "
+            f"(= the printed region form: {region_ok}). G > 0 needs sum u > 4, which inside u_i <= c2 forces every u_i >= 4 - 2 c2; "
+            f"there dG/du_i = sum 1/u - (sum u - 4)/u_i^2 ({slope}) >= {text(slope_floor)} > 0, so G increases in each coordinate "
+            f"and is largest at u = (c2, c2, c2), where G = {text(corner)} = 1 exactly at c2 = {text(threshold)}. So the box "
+            f"[rho_min, rho_max]^3 (rho_max <= sqrt(c2)) meets G = 1 only if rho_max = sqrt(c2), on the Q-axis point P2 "
+            f"(rho(P2) = {text(jacobian.qaxis_regular_rho_max())} from the singular root of det J^-1 along the Q-axis: {on_axis})"
         ),
     )
 
@@ -407,7 +563,11 @@ def _neighbourhood_claims() -> Iterator[Claim]:
             f"Neighbourhood formulas ({eq}) for mu_{'min' if eq == '31' else 'max'} at " + " and ".join(printed_forms),
             sp.Matrix([printed_forms[k] for k in printed_forms]),
             sp.Matrix([derived[k] for k in printed_forms]),
-            derivation="1/(singular value) at the point with chi = chi(rho) of the point (derived, not the printed chi_Q, chi_R)",
+            derivation=(
+                "1/(largest singular value) at Q-, Q+ for mu_min, 1/(smallest) at Q+, R- for mu_max, from the derived spectra "
+                "ordered on each side (critical_points.singular_values_on), at chi = chi(rho) of the point (derived, not the "
+                "printed chi_Q, chi_R)"
+            ),
             domain=domain,
         )
     # the condition of (31): which of Q-, Q+ is smaller on either side of phi_QQ
@@ -482,43 +642,91 @@ def _neighbourhood_claims() -> Iterator[Claim]:
         )
 
 
+@cache
+def symmetric_sufficiency() -> tuple[bool, list[str]]:
+    """Does W_rho with the limits of `symmetric_rho_bounds` meet [mu, 1/mu], one bound reached, over the whole box?
+    (every fourth mu of SYMMETRIC_MU; `ranges.transmission`)."""
+    low, high = (sp.lambdify(mu, e, "numpy") for e in symmetric_rho_bounds())
+    ok, rows = True, []
+    for m in (float(v) for v in SYMMETRIC_MU[::4]):
+        found = ranges.transmission(numeric.Box(float(low(m)), float(high(m))))
+        lo, hi = float(found.low), float(found.high)
+        inside = lo >= m * (1 - 1e-9) and hi <= (1 / m) * (1 + 1e-9)
+        tight = abs(lo - m) <= 1e-9 * m or abs(hi - 1 / m) <= 1e-9 / m
+        ok &= inside and tight
+        rows.append(f"mu = {m:g}: [{lo:.9f}, {hi:.9f}]")
+    return ok, rows
+
+
+def _binding_rows(side: str) -> list[str]:
+    """The binding point on each run of SYMMETRIC_MU, e.g. 'R- (1 - chi) for mu in [0.05, 0.525]'."""
+    runs: list[list] = []
+    for m, key in zip(SYMMETRIC_MU, symmetric_binding()[side]):
+        if runs and runs[-1][0] == key:
+            runs[-1][2] = m
+        else:
+            runs.append([key, m, m])
+    return [f"{p} ({text(cp.singular_values_on(p[0], p[1])[k])}) for mu in [{text(a)}, {text(b)}]" for (p, k), a, b in runs]
+
+
 def _symmetric_claims() -> Iterator[Claim]:
-    yield verdict_from(
+    yield definition(
         "eq35",
         SECTION,
         "The symmetric specification min over W_rho of {mu_min, 1/mu_max} >= mu",
         "min_{p in W_rho} {mu_min(p), 1/mu_max(p)} >= mu, mu in [0, 1]",
-        "(15) with lambda_min = mu, lambda_max = 1/mu",
-        holds=True,
-        method="symbolic",
-        evidence="a definition: mu_min >= mu and 1/mu_max >= mu is (15) with the bounds [mu, 1/mu]",
+        "(15) with lambda_min = mu, lambda_max = 1/mu over W_rho",
+        evidence="defines the feasible joint limits for the symmetric bounds; the derivation of (36) starts from it",
     )
     lim = symmetric_limits()
-    # which of the two Q+ conditions binds: chi >= (mu-1)/2 vs chi >= 1 - 1/mu
-    gap = sp.factor((mu - 1) / 2 - (1 - 1 / mu))
-    yield compare(
+    sufficient, rows = symmetric_sufficiency()
+    candidates = ", ".join(POINTS)
+    how = (
+        f"necessary limits from every singular value of every critical point ({candidates}: each lies in W_rho, so each value "
+        "must stay in [mu, 1/mu]; at Q the ends of the derived (16) at lambda_min = mu, lambda_max = 1/mu, elsewhere the root of "
+        f"value = mu or 1/mu), compared on mu = {text(SYMMETRIC_MU[0])}, {text(SYMMETRIC_MU[1])}, ..., {text(SYMMETRIC_MU[-1])}; "
+        "the binding ones: {binding}. Sufficient: " + f"{ranges.SEARCH} of W_rho at these limits: " + "; ".join(rows)
+        + f" (within the bounds, one reached: {sufficient})"
+    )
+    upper = [k for k in lim if k[1] == "+"]
+    check = check_equal(printed.EQ36A, lim["Q+"], {mu: (sp.Rational(1, 10), sp.Rational(95, 100))}) if upper == ["Q+"] else None
+    yield verdict_from(
         "eq36a",
         SECTION,
         "Symmetric design: upper joint limit from Q+",
         printed.EQ36A,
-        lim["Q+"],
-        derivation=(
-            f"at Q+ mu_max = 1/(1+2chi) <= 1/mu gives chi >= (mu-1)/2, mu_min = 1/(1-chi) >= mu gives chi >= 1 - 1/mu; "
-            f"(mu-1)/2 - (1-1/mu) = {text(gap)} > 0 on (0,1), so the first binds; rho_max = rho_Q((mu-1)/2)"
-        ),
-        domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
+        symmetric_rho_bounds()[1],
+        holds=check is not None and check.equal and sufficient,
+        method="numeric",
+        corrected=f"rho_max <= {text(symmetric_rho_bounds()[1])} (binding: {'; '.join(_binding_rows('+'))})",
+        evidence=how.replace("{binding}", "; ".join(_binding_rows("+"))) + (f". Printed vs derived Q+ limit: {check.evidence}" if check else ""),
     )
-    yield compare(
+    lower = [k for k in lim if k[1] == "-"]
+    star = float(constants()["mu_star"][0])
+    checks = (
+        [check_equal(printed.EQ36B["Q-"], lim["Q-"], {mu: (sp.Rational(55, 100), sp.Rational(95, 100))}),
+         check_equal(printed.EQ36B["R-"], lim["R-"], {mu: (sp.Rational(1, 10), sp.Rational(53, 100))})]
+        if lower == ["R-", "Q-"]
+        else []
+    )
+    switch = [(float(a), float(b)) for a, b, k, n in zip(SYMMETRIC_MU, SYMMETRIC_MU[1:], symmetric_binding()["-"], symmetric_binding()["-"][1:]) if k != n]
+    brackets_star = len(switch) == 1 and switch[0][0] < star < switch[0][1]
+    yield verdict_from(
         "eq36b",
         SECTION,
         "Symmetric design: lower joint limit from Q- (mu >= mu*) or R- (mu < mu*)",
         sp.Matrix([printed.EQ36B["Q-"], printed.EQ36B["R-"]]),
-        sp.Matrix([lim["Q-"], lim["R-"]]),
-        derivation="Q-: mu_min = 1/(1+2chi) >= mu gives chi <= (1/mu - 1)/2; R-: mu_max = 1/(1-chi) <= 1/mu gives chi <= 1 - mu",
-        domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
+        sp.Matrix([lim[k] for k in lower]),
+        holds=bool(checks) and all(c.equal for c in checks) and brackets_star and sufficient,
+        method="numeric",
+        corrected=f"rho_min >= {text(symmetric_rho_bounds()[0])} (binding: {'; '.join(_binding_rows('-'))})",
+        evidence=how.replace("{binding}", "; ".join(_binding_rows("-")))
+        + f". The binding point changes once, between mu = {switch}, around mu* = {star:.10f} (claim mu-star)"
+        + (f". Printed vs derived, Q- on mu >= mu*: {checks[0].evidence}; R- on mu < mu*: {checks[1].evidence}" if checks else ""),
     )
     rows, ok = _against_printed(printed.MU_STAR)
     poly = mu_star_polynomial().as_expr()
+    first, second = (lim[k] for k in lower)
     yield verdict_from(
         "mu-star",
         SECTION,
@@ -528,10 +736,10 @@ def _symmetric_claims() -> Iterator[Claim]:
         holds=ok,
         method="symbolic",
         evidence=(
-            "the Q- and R- bounds of (36b) squared and equated; the numerator factorises over Q as "
-            f"{text(sp.factor(sp.numer(sp.together(lim['Q-'] ** 2 - lim['R-'] ** 2))))}; mu* is the root in (0, 1) of the "
-            f"irreducible factor vanishing where the unsquared bounds meet (sympy.factor_list; its other root in (0, 1) is spurious, "
-            f"the Q- bound being negative there), computed at {DIGITS + 15} digits"
+            f"the two binding rho_min limits of (36b) ({', '.join(lower)}, claim eq36b) squared and equated; the numerator factorises "
+            f"over Q as {text(sp.factor(sp.numer(sp.together(first**2 - second**2))))}; mu* is the root in (0, 1) of the "
+            "irreducible factor vanishing where the unsquared bounds meet (sympy.factor_list; a root of another factor makes one "
+            f"bound negative), computed at {DIGITS + 15} digits"
         ),
     )
 
@@ -540,7 +748,7 @@ def _symmetric_claims() -> Iterator[Claim]:
 
 
 def module() -> Module:
-    lim = symmetric_limits()
+    lower, upper = symmetric_rho_bounds()
     lo_q, hi_q = qq_curve()
     lo_r, hi_r = rq_curve()
     values = constants()
@@ -553,13 +761,15 @@ def module() -> Module:
             "and the curves phi_QQ, phi_RQ (28), (30)."
         ),
         constants=tuple((name, repr(digits(value, DIGITS)), meaning) for name, (value, meaning) in values.items())
-        + (("CONSTANTS", repr(tuple(values)), "the names above, in the order of the paper"),),
+        + (("CONSTANTS", repr(tuple(values)), "the names above, in the order of the paper"),
+           ("RHO_MAX_REGULAR", repr(float(regular_rho_max())),
+            f"{text(regular_rho_max())}: W_rho (rho_min <= 1) meets the parallel singularity iff rho_max >= this (sec5.2-singular-free)")),
         functions=(
-            Function("symmetric_rho_max", (mu,), lim["Q+"], "Upper joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36a).", ("mu",)),
+            Function("symmetric_rho_max", (mu,), upper, "Upper joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36a).", ("mu",)),
             Function(
                 "symmetric_rho_min",
                 (mu,),
-                sp.Max(lim["Q-"], lim["R-"]),
+                lower,
                 "Lower joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36b):\nthe Q- bound for mu >= mu*, the R- bound below.",
                 ("mu",),
             ),

@@ -80,8 +80,31 @@ def qaxis_chi_of_rho() -> sp.Expr:
 
 
 @cache
+def qaxis_inverse_jacobian_in_chi() -> sp.Matrix:
+    """(5) at p = p(chi) (1,1,1), rho = rho(chi) (1,1,1) of Section 3.2: the matrix (7) in chi, for every real chi."""
+    _, p_of_chi, rho_of_chi = qaxis_parametrisation()
+    point = {s: p_of_chi for s in P} | {s: rho_of_chi for s in RHO}
+    return sp.simplify(inverse_jacobian().subs(point))
+
+
+@cache
 def qaxis_det() -> sp.Expr:
-    return sp.factor(printed.EQ7.det())
+    """det J^-1 along the Q-axis as a function of chi, from the derived (5) (never from the printed (7))."""
+    return sp.factor(qaxis_inverse_jacobian_in_chi().det())
+
+
+@cache
+def qaxis_singular_chi() -> tuple[sp.Expr, sp.Expr]:
+    """The parallel singularities of the Q-axis nearest the isotropic point chi = 0: the roots of det J^-1(chi)
+    on either side of it (eq7-interval); between them the Q-axis is singularity-free."""
+    roots = sorted(sp.roots(sp.Poly(sp.numer(sp.together(qaxis_det())), chi)))
+    return max(z for z in roots if z < 0), min(z for z in roots if z > 0)
+
+
+@cache
+def qaxis_regular_rho_max() -> sp.Expr:
+    """The joint value of the flat singularity P2 on the Q-axis (chi at its negative singular root), L = 1."""
+    return sp.radsimp(qaxis_parametrisation()[2].subs(chi, qaxis_singular_chi()[0]).subs(L, 1))
 
 
 def claims() -> Iterator[Claim]:
@@ -269,7 +292,7 @@ def _table1() -> Claim:
                 wrong.append(f"{name}: {cell} printed {text(a)}, derived {text(b)}")
         rows.append(f"{name}: p={text(p_d)}, rho={text(rho_d)}, chi={text(chi_printed)}, det J={text(detj)}")
     p3 = {P[i]: printed.TABLE1["P3"][0] for i in range(3)} | {RHO[i]: printed.TABLE1["P3"][1] for i in range(3)}
-    p3_side = sp.simplify(printed.EQ4_M.subs(p3))
+    p3_numerator = sp.simplify(sp.fraction(sp.factor(inverse_jacobian_det()))[0].subs(p3).subs(L, 1))
     p3_radius = sp.simplify(3 * printed.TABLE1["P3"][0] ** 2)
     return verdict_from(
         "table1",
@@ -281,12 +304,13 @@ def _table1() -> Claim:
         method="symbolic",
         evidence=(
             "p and rho from the derived chi parametrisation at the printed chi (limits at chi = -oo), "
-            "det J = 1/det J^-1 with det J^-1 = (1 - chi)^2 (1 + 2 chi). Mismatches: "
+            f"det J = 1/det J^-1 with det J^-1 = {text(det_inv)}, the determinant of the derived (5) along the Q-axis "
+            "(not of the printed (7)). Mismatches: "
             + ("; ".join(wrong) or "none")
-            + f". At P3, |p|^2 = {text(p3_radius)} (P3 is where the Q-axis meets the sphere |p| = L) and "
-            f"px/rx + py/ry + pz/rz - 1 = {text(p3_side)} != 0 (assembly mode m = +1, not on the parallel singularity)"
+            + f". At P3, |p|^2 = {text(p3_radius)} (P3 is where the Q-axis meets the sphere |p| = L) and the numerator "
+            f"of the derived (6) is {text(p3_numerator)} != 0 (assembly mode m = +1, not on the parallel singularity)"
         ),
-        corrected="; ".join(wrong) + " (P3 is no singularity of the model of eq. (1): det J^-1 = -4)",
+        corrected="; ".join(wrong) + f" (P3 is no singularity of the model of eq. (1): det J^-1 = {text(sp.simplify(det_inv.subs(chi, -1)))})",
     )
 
 
@@ -299,6 +323,14 @@ def module() -> Module:
         name="jacobian",
         source="jacobian",
         doc="The inverse Jacobian (5), its determinant (6) and the Q-axis parametrisation of Section 3.2.",
+        constants=(
+            (
+                "QAXIS_SINGULAR_CHI",
+                repr(tuple(float(c) for c in qaxis_singular_chi())),
+                f"{text(qaxis_singular_chi())}: the parallel singularities P2, P1 of the Q-axis, roots of det J^-1(chi) "
+                "(eq7-interval); the Q-axis is regular between them",
+            ),
+        ),
         functions=(
             Function(
                 "inverse_jacobian",

@@ -35,6 +35,23 @@ def inverse_kinematics() -> sp.Matrix:
 
 
 @cache
+def radicands() -> sp.Matrix:
+    """The radicands L^2 - p_j^2 - p_k^2 of (3), read off the derived rows: the cylinders C_L are where they are
+    >= 0, their surfaces (a bar orthogonal to its axis) the serial singularity."""
+    return sp.Matrix([next(a.base for a in row.atoms(sp.Pow) if a.exp == sp.Rational(1, 2)) for row in inverse_kinematics()])
+
+
+@cache
+def sphere_margin() -> sp.Expr:
+    """A radicand of (3) minus the square of its own coordinate, the same for x, y, z: positive inside the sphere
+    |p| = L of Section 3.1, on which the branch s = +1 gives rho_i = p_i + |p_i|."""
+    margins = {sp.expand(radicands()[i] - P[i] ** 2) for i in range(3)}
+    if len(margins) != 1:
+        raise ArithmeticError("the radicands of (3) do not differ by the squared coordinates alone")
+    return margins.pop()
+
+
+@cache
 def quadratic_in_t() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """eq. (4): A, B, C of A t^2 + B t + C = 0, from substituting (4) into row x of (1)."""
     residual = constraint_equations(direct_kinematics_in_t())[0] * (rx * ry * rz) ** 2
@@ -228,6 +245,21 @@ def module() -> Module:
                 "s_x, s_y, s_z in {+1, -1} are the configuration indices; (+1, +1, +1) is the\n"
                 "only branch meeting the joint limits (2) inside the sphere |p| < L.",
                 arg_names=("px", "py", "pz", "L", "sx", "sy", "sz"),
+            ),
+            Function(
+                "inverse_kinematics_radicands",
+                (px, py, pz, L),
+                tuple(radicands()),
+                "The radicands L^2 - p_j^2 - p_k^2 of eq. (3): >= 0 inside the cylinders C_L, 0 on the serial singularity.",
+                arg_names=("px", "py", "pz", "L"),
+            ),
+            Function(
+                "sphere_margin",
+                (px, py, pz, L),
+                sphere_margin(),
+                "L^2 - |p|^2: positive inside the sphere |p| = L of Section 3.1 (a radicand of eq. (3) minus\n"
+                "the square of its own coordinate).",
+                arg_names=("px", "py", "pz", "L"),
             ),
             Function(
                 "direct_kinematics",

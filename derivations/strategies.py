@@ -1,11 +1,14 @@
 """Sections 5.3 and 6: the cubic workspace (37)-(39), Propositions 1-2, the Corollary, the three
 strategies of Table 3, the numeric example, Table 4 and the prototype.
 
-Closed forms (exact, in mu) come from the Q-axis technique and `global_indices`; the
-propositions, which the paper proves by "comparing singular values", are checked numerically
-by sampling the boundary and interior of each cube and joint box with numpy functions
-lambdified from the derived expressions (independent of the runtime). The test suite checks
-the same statements by brute force over Hypothesis-drawn mu.
+The recipe of each strategy is derived once (`recipe`): step (i) gives the vertices Q+, Q- (the
+Q-axis technique, i.e. the derived (16) at [mu, 1/mu], for strategies 1 and 2; the limits over
+the whole W_rho of `global_indices` for strategy 3), and the geometry of `cube` turns them into
+joint limits and a cube (the joint range a cube spans for strategy 1, the largest cube in a joint
+box for strategies 2 and 3). Table 3 is compared with it, Table 4 and Section 6 are computed
+from it, and generated/strategies.py prints its formulas for the runtime. Every transmission
+range comes from `ranges` (a search over the whole box), never from the vertices the paper
+names; the test suite checks the same statements by brute force over Hypothesis-drawn mu.
 """
 
 from __future__ import annotations
@@ -17,167 +20,207 @@ import numpy as np
 import sympy as sp
 
 from . import critical_points as cp
+from . import cube, dexterity, jacobian, printed, ranges
 from . import global_indices as gi
-from . import jacobian, kinematics, numeric, printed
-from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
-from .model import L, P, chi
+from .claims import Claim, check_equal, compare, definition, rounds_to, text, verdict_from
+from .codegen import Function, Module
+from .model import L, chi
+from .numeric import Box
 
 SECTION_CUBE, SECTION_EXAMPLE = "5.3", "6"
 mu = printed.mu
-GRID = 31  # samples per face edge in the numeric checks
+STRATEGIES = (1, 2, 3)
 MU_GRID = tuple(np.round(np.linspace(0.2, 0.95, 11), 4))
+GROWTH = 1e-4  # how far Proposition 2's cube is grown to show that it no longer fits
+COLUMNS = ("L", "rho_min", "rho_max", "delta_rho", "c/delta_rho", "mu(W_p) min", "mu(W_p) max", "mu(W_rho) min", "mu(W_rho) max")
 
 
-# --------------------------------------------------------------------------- closed forms
+# --------------------------------------------------------------------------- the recipe of Table 3
 
 
 @cache
-def qaxis() -> dict[str, sp.Expr]:
-    """Q-axis technique for the symmetric bounds (eq. 16): chi1, chi2 and the vertices Q+, Q-."""
+def qaxis_vertices() -> dict[str, sp.Expr]:
+    """The Q-axis technique for [mu, 1/mu]: Q+ at chi1, Q- at chi2 of the derived (16) (`global_indices.symmetric_chi_range`)."""
     _, p_of_chi, rho_of_chi = (e.subs(L, 1) for e in jacobian.qaxis_parametrisation())
-    chi1, chi2 = (mu - 1) / 2, sp.Min(1 - mu, (1 / mu - 1) / 2)
-    return {
-        "chi1": chi1,
-        "chi2": chi2,
-        "rho_Q+": rho_of_chi.subs(chi, chi1),
-        "rho_Q-": rho_of_chi.subs(chi, chi2),
-        "p_Q+": p_of_chi.subs(chi, chi1),
-        "p_Q-": p_of_chi.subs(chi, chi2),
-    }
+    chi1, chi2 = gi.symmetric_chi_range()
+    return {"rho_Q+": rho_of_chi.subs(chi, chi1), "rho_Q-": rho_of_chi.subs(chi, chi2), "p_Q+": p_of_chi.subs(chi, chi1), "p_Q-": p_of_chi.subs(chi, chi2)}
+
+
+@cache
+def step_one(strategy: int) -> dict[str, sp.Expr]:
+    """Table 3, step (i): the vertices Q+, Q- of a strategy as closed forms in mu.
+
+    Strategies 1 and 2: the Q-axis technique. Strategy 3: the joint limits over the whole W_rho
+    (`global_indices.symmetric_rho_bounds`, claims eq36a, eq36b), with the Q points at those joint values.
+    """
+    if strategy in (1, 2):
+        return qaxis_vertices()
+    low, high = gi.symmetric_rho_bounds()
+    vertex = cp.coordinate_of_limit("Q")
+    return {"rho_Q+": high, "rho_Q-": low, "p_Q+": vertex.subs(cp.r, high), "p_Q-": vertex.subs(cp.r, low)}
+
+
+@cache
+def software_limit() -> sp.Expr:
+    """rho_x + rho_y + rho_z at the Q point whose joint values are r: the plane through Q+ of Section 6's software limit.
+
+    The joint sum of the Q pose over its x joint is a constant (the pose is symmetric), times r.
+    """
+    _, rho = cp.pose("Q")
+    return sp.simplify(sum(rho) / rho[0]) * cp.r
+
+
+@cache
+def recipe(strategy: int) -> dict[str, sp.Expr]:
+    """rho_min, rho_max, p_min, p_max of the unit manipulator (Table 3) as closed forms in mu, from the geometry.
+
+    Strategy 1 keeps the cube with vertices Q+, Q- (step ii) and widens the joint limits to the range it
+    spans (step iii, `cube.joint_range`); its software limit is the joint sum at Q+. Strategies 2 and 3
+    keep the joint limits of step (i) and take the largest cube inside them (`cube.largest_cube`).
+    """
+    v = step_one(strategy)
+    if strategy == 1:
+        low, high = (e.subs({cube.p_lo: v["p_Q-"], cube.p_hi: v["p_Q+"]}) for e in cube.joint_range())
+        return {"rho_min": low, "rho_max": high, "p_min": v["p_Q-"], "p_max": v["p_Q+"], "rho_sum_max": software_limit().subs(cp.r, v["rho_Q+"])}
+    p_min, p_max = (e.subs({cube.r_lo: v["rho_Q-"], cube.r_hi: v["rho_Q+"]}) for e in cube.largest_cube())
+    return {"rho_min": v["rho_Q-"], "rho_max": v["rho_Q+"], "p_min": p_min, "p_max": p_max}
 
 
 def unit_design(strategy: int, value: sp.Expr) -> dict[str, sp.Expr]:
-    """rho_min, rho_max, p_min, p_max of the unit manipulator for strategy 1, 2, 3 (Table 3) at mu = value."""
-    q = {k: sp.nsimplify(v.subs(mu, value)) if value.is_Rational else v.subs(mu, value) for k, v in qaxis().items()}
-    if strategy == 1:
-        return {"rho_min": q["rho_Q-"], "rho_max": 1 + q["p_Q+"], "p_min": q["p_Q-"], "p_max": q["p_Q+"]}
-    if strategy == 2:
-        return {"rho_min": q["rho_Q-"], "rho_max": q["rho_Q+"], "p_min": q["p_Q-"], "p_max": q["rho_Q+"] - 1}
-    lim = gi.symmetric_limits()
-    rho_min = sp.Max(lim["Q-"], lim["R-"]).subs(mu, value)
-    return {"rho_min": rho_min, "rho_max": q["rho_Q+"], "p_min": cp.coordinate_of_limit("Q").subs(cp.r, rho_min), "p_max": q["rho_Q+"] - 1}
+    """`recipe` at mu = value (exact for a rational value)."""
+    return {k: sp.simplify(e.subs(mu, value)) if value.is_Rational else e.subs(mu, value) for k, e in recipe(strategy).items()}
 
 
-def _q_vertex_factors(p: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """(smallest, largest) transmission factor at the Q-axis point with coordinate p: 1/(1+2chi), 1/(1-chi)."""
-    c = jacobian.qaxis_parametrisation()[0].subs(L, 1).subs(jacobian.q, p)
-    a, b = 1 / (1 + 2 * c), 1 / (1 - c)
-    return sp.Min(a, b), sp.Max(a, b)
+def scale(design: dict[str, sp.Expr]) -> sp.Expr:
+    """eta = c / delta_p for c = 1: the link length that makes the unit design's cube edge equal to c."""
+    return 1 / (design["p_max"] - design["p_min"])
 
 
-def joint_space_range(rho_min: sp.Expr, rho_max: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """mu over W_rho from the critical points (exact above rho_RQ, claims eq27, eq29)."""
-    mus = gi.point_mu()
-    low = sp.Min(mus["Q-"].subs(gi.rho_min, rho_min), mus["Q+ min"].subs(gi.rho_max, rho_max))
-    high = sp.Max(mus["R- max"].subs(gi.rho_min, rho_min), mus["Q+ max"].subs(gi.rho_max, rho_max))
-    return low, high
+# --------------------------------------------------------------------------- the sets and their ranges
 
 
-def cube_range(p_min: sp.Expr, p_max: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
-    """mu over the cube from its Q-axis vertices (Proposition 1, checked numerically in claim prop1)."""
-    (a, b), (c, d) = _q_vertex_factors(p_min), _q_vertex_factors(p_max)
-    return sp.Min(a, c), sp.Max(b, d)
+def joint_box(design: dict[str, sp.Expr], cut: bool = False) -> Box:
+    return Box(float(design["rho_min"]), float(design["rho_max"]), sum_max=float(design["rho_sum_max"]) if cut else None)
 
 
-# --------------------------------------------------------------------------- numeric sampling (numpy)
+def cartesian_cube(design: dict[str, sp.Expr]) -> Box:
+    return Box(float(design["p_min"]), float(design["p_max"]), "cartesian")
 
 
-def _box_points(lo: float, hi: float, sum_max: float | None = None) -> np.ndarray:
-    """Boundary grids of the box [lo, hi]^3 (faces, with edges and vertices) and a coarse interior grid;
-    with sum_max, the points of the box with coordinate sum <= sum_max plus the grid on the plane sum = sum_max."""
-    u = np.linspace(lo, hi, GRID)
-    a, b = (m.ravel() for m in np.meshgrid(u, u))
-    faces = [np.insert(np.stack([a, b], -1), axis, fixed, axis=1) for axis in range(3) for fixed in (lo, hi)]
-    v = np.linspace(lo, hi, 11)
-    interior = np.stack(np.meshgrid(v, v, v), -1).reshape(-1, 3)
-    points = np.concatenate([*faces, interior])
-    if sum_max is not None:
-        points = points[points.sum(axis=1) <= sum_max + 1e-12]
-        c = sum_max - a - b
-        points = np.concatenate([points, np.stack([a, b, c], -1)[(c >= lo) & (c <= hi)]])
-    return points
+def singular_witness(rho_min: sp.Expr, rho_max: sp.Expr) -> tuple[sp.Expr, sp.Expr] | None:
+    """(joint value, det J^-1 there) of a point of [rho_min, rho_max]^3 on the parallel singularity, exactly: the flat
+    singularity P2 of the Q-axis, when the box holds it (and else the box is regular, claim sec5.2-singular-free)."""
+    p2 = gi.regular_rho_max()
+    if not (sp.simplify(rho_min - p2) <= 0 <= sp.simplify(rho_max - p2)):
+        return None
+    return p2, sp.simplify(jacobian.qaxis_det().subs(chi, jacobian.qaxis_singular_chi()[0]))
 
 
-def sampled_cube(p_min: float, p_max: float) -> tuple[float, float, float, float]:
-    """(lowest factor, highest factor, lowest joint value, highest joint value) over samples of the cube."""
-    ik = numeric.model()[0]
-    p = _box_points(p_min, p_max)
-    rho = np.stack(ik(*p.T), -1)
-    f = numeric.factors(p, rho)
-    return float(f[:, 0].min()), float(f[:, -1].max()), float(rho.min()), float(rho.max())
+def _bound(value: float) -> str:
+    return "inf" if value == float("inf") else f"{value:.4f}"
 
 
-def sampled_joint_box(lo: float, hi: float, sum_max: float | None = None) -> tuple[float, float, float]:
-    """(lowest factor, highest factor, lowest assembly margin) over samples of the joint box (and constraint)."""
-    _, dk, margin, _ = numeric.model()
-    rho = _box_points(lo, hi, sum_max)
-    m = margin(*rho.T)
-    reachable = m > 0
-    p = np.stack(dk(*rho[reachable].T), -1)
-    f = numeric.factors(p, rho[reachable])
-    return float(f[:, 0].min()), float(f[:, -1].max()) if reachable.all() else float("inf"), float(m.min())
+def _numbers(value: object) -> str:
+    return f"{float(value):.6f}"
 
 
 # --------------------------------------------------------------------------- claims
 
 
 def claims() -> Iterator[Claim]:
-    yield from _cube_claims()
+    yield _eq37()
+    yield _eq38()
+    yield _eq39()
+    yield _threshold_claim()
+    yield _strategy2_claim()
     yield from _proposition_claims()
     yield _table3_claim()
-    yield from _example_claims()
+    yield from _space_claims()
+    yield _software_limit_claim()
+    yield _scaling_claim()
+    yield _table4_claim()
+    yield _prototype_claim()
+    yield _shorter_claim()
+    yield _range_shrinks_claim()
+    yield _pareto_claim()
 
 
-def _cube_claims() -> Iterator[Claim]:
-    yield verdict_from(
+def _eq37() -> Claim:
+    return definition(
         "eq37",
         SECTION_CUBE,
         "The symmetric specification on the cube W_p",
         "min_{p in W_p} {mu_min(p), 1/mu_max(p)} >= mu",
         "(15) with [mu, 1/mu] over the p-bounded cube p_x, p_y, p_z in [p_min, p_max]",
-        holds=True,
-        method="symbolic",
-        evidence="a definition, (35) with W_rho replaced by the cube",
+        evidence="defines the cube's feasibility for the symmetric bounds, (35) with W_rho replaced by the cube; Proposition 1 and Table 4 use it",
     )
-    q = qaxis()
-    domain = {mu: (sp.Rational(1, 10), sp.Rational(95, 100))}
-    yield compare(
+
+
+def _eq38() -> Claim:
+    rho_of_chi = gi.rho_q_of_chi()
+    chi1, _ = gi.symmetric_chi_range()
+    _, chi2 = (e.subs({printed.lam_min: mu, printed.lam_max: 1 / mu}) for e in dexterity.transmission_chi_range())
+    return compare(
         "eq38",
         SECTION_CUBE,
         "Joint values of the cube's vertices Q+, Q- for the bounds [mu, 1/mu]",
-        sp.Matrix([printed.EQ38["Q+"], *printed.EQ38["Q-"]]),
-        sp.Matrix([q["rho_Q+"], gi.rho_q_of_chi().subs(chi, (1 / mu - 1) / 2), gi.rho_q_of_chi().subs(chi, 1 - mu)]),
+        sp.Matrix([printed.EQ38["Q+"], sp.Max(*printed.EQ38["Q-"])]),
+        sp.Matrix([rho_of_chi.subs(chi, chi1), sp.Max(*(rho_of_chi.subs(chi, e) for e in chi2.args))]),
         derivation=(
-            "Q-axis technique (16) with [mu, 1/mu]: chi1 = (mu-1)/2, chi2 = min{(1/mu-1)/2, 1-mu}; rho(Q+) = rho(chi1), "
-            "rho(Q-) = rho(chi2) = max of rho at the two candidates since rho(chi) decreases (eq7-monotone)"
+            f"the derived (16) at lambda_min = mu, lambda_max = 1/mu: chi1 = {text(chi1)} on 0 < mu < 1, chi2 = {text(chi2)}; "
+            "rho(Q+) = rho(chi1), rho(Q-) = rho(chi2) = the larger of rho at the two ends, rho(chi) decreasing (eq7-monotone)"
         ),
-        domain=domain,
+        domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
     )
-    # (39): joint range of the cube [p_min, p_max]^3 is [p_min + sqrt(1 - 2 max(p_min^2, p_max^2)), p_max + 1]
-    a, b = sp.symbols("a b", real=True)
-    low_corner = cp.pose("Q")[1][0].subs(cp.a, a)
-    s_point = cp.pose("S")[1][0].subs(cp.a, b)
-    gap = sp.simplify((1 + q["p_Q+"]) - q["rho_Q+"])
-    outside = [sp.N(gap.subs(mu, v)) for v in (sp.Rational(1, 5), sp.Rational(1, 2), sp.Rational(9, 10))]
-    dominated = sp.simplify(sp.Abs(q["p_Q-"].subs(mu, sp.Rational(1, 2))) - q["p_Q+"].subs(mu, sp.Rational(1, 2)))
-    yield verdict_from(
+
+
+def _eq39() -> Claim:
+    """(39): the joint range of the cube with vertices Q+, Q-, from `cube.joint_range` (where its extremes sit is derived there)."""
+    v = qaxis_vertices()
+    low, high = (e.subs({cube.p_lo: v["p_Q-"], cube.p_hi: v["p_Q+"]}) for e in cube.joint_range())
+    # the printed lower end p_min + sqrt(1 - 2 p_min^2) is the vertex branch: it holds iff |p(Q-)| >= p(Q+), i.e. chi2 >= -chi1
+    chi1, chi2 = gi.symmetric_chi_range()
+    pieces = chi2.args if isinstance(chi2, sp.Piecewise) else ((chi2, True),)
+    margins, cut = [], sp.Integer(0)
+    for expr, condition in pieces:
+        end = sp.Integer(1) if condition is sp.true else condition.rhs
+        interval = sp.Interval.open(cut, end)
+        margin = sp.factor(expr + chi1)
+        margins.append((interval, margin, not cp.zeros_inside(margin, interval, mu) and margin.subs(mu, (cut + end) / 2) > 0))
+        cut = end
+    vertex_binds = all(ok for *_, ok in margins)
+    printed_low = v["p_Q-"] + sp.sqrt(1 - 2 * v["p_Q-"] ** 2)
+    same = check_equal(sp.Matrix([printed_low, v["p_Q+"] + 1]), sp.Matrix([low, high]), {mu: (sp.Rational(1, 10), sp.Rational(95, 100))})
+    rho_plus = v["p_Q+"] + sp.sqrt(1 - 2 * v["p_Q+"] ** 2)  # the joint value at the vertex Q+ = (p, p, p)
+    gap = sp.simplify(high - rho_plus)
+    above = sp.Interval.open(0, 1).is_subset(sp.solve_univariate_inequality(gap > 0, mu, relational=False))
+    at_half = unit_design(1, printed.SEC6_MU)
+    searched = ranges.joint_values(cartesian_cube(at_half))
+    agrees = abs(float(searched.low) - float(at_half["rho_min"])) < 1e-9 and abs(float(searched.high) - float(at_half["rho_max"])) < 1e-9
+    return verdict_from(
         "eq39",
         SECTION_CUBE,
         "The cube with vertices Q+, Q- maps into rho in [rho(Q-), p(Q+) + 1], and p(Q+) + 1 > rho(Q+)",
         printed.EQ39,
-        f"min joint = {text(low_corner)} at a = p_min (vertex Q-); max joint = {text(s_point)} at b = p_max (face point S+)",
-        holds=all(v > 0 for v in outside) and dominated >= 0,
+        f"joint range [{text(cube.joint_range()[0])}, {text(cube.joint_range()[1])}] at p_min = p(Q-), p_max = p(Q+)",
+        holds=vertex_binds and same.equal and above and agrees,
         method="symbolic",
         evidence=(
-            "on the cube, rho_x = p_x + sqrt(1 - p_y^2 - p_z^2) is smallest at p_x = p_min with |p_y|, |p_z| largest, which is "
-            "Q- when |p_min| >= p_max (true for the symmetric bounds: chi2 >= |chi1| since 1 - mu and (1/mu - 1)/2 both exceed "
-            f"(1 - mu)/2; at mu = 1/2 |p_min| - p_max = {text(dominated)}), and largest at p_x = p_max, p_y = p_z = 0, i.e. p_max + 1; "
-            f"(1 + p(Q+)) - rho(Q+) = {text(gap)} evaluates to {[f'{float(v):.4f}' for v in outside]} at mu = 1/5, 1/2, 9/10"
+            f"rho_x = {text(cube.joint_x())} with d/dp_x, p_y d/dp_y, p_z d/dp_z = {text(cube.monotonicity())}: smallest at "
+            "p_x = p_min with |p_y| = |p_z| = max(|p_min|, p_max), largest at p_x = p_max, p_y = p_z = 0 (the face point S+). "
+            "The printed lower end (the vertex Q-) needs |p(Q-)| >= p(Q+), i.e. chi2 + chi1 >= 0: "
+            + "; ".join(f"{text(m)} on mu in {text(i)} (no zero inside, positive: {ok})" for i, m, ok in margins)
+            + f"; printed vs derived ends: {same.evidence}. (1 + p(Q+)) - rho(Q+) = {text(gap)} > 0 on (0, 1): {above}. "
+            f"At mu = 1/2 a search of the joint values over the cube gives [{float(searched.low):.12f}, {float(searched.high):.12f}] "
+            f"({ranges.SEARCH}; agrees: {agrees})"
         ),
     )
+
+
+def _threshold_claim() -> Claim:
     threshold = gi.strategy1_threshold()
     check = check_equal(printed.STRATEGY1_THRESHOLD, threshold)
-    yield verdict_from(
+    return verdict_from(
         "sec5.3-threshold",
         SECTION_CUBE,
         "Strategy 1 puts parallel singularities in W_rho for mu <= 1 - sqrt(sqrt(1.5) - 1) ~ 0.53",
@@ -186,22 +229,33 @@ def _cube_claims() -> Iterator[Claim]:
         holds=check.equal,
         method=check.method,
         evidence=(
-            "1 + p(Q+) = sqrt(3/2) (the flat singularity P2 on the Q-axis, Table 1) solved for mu with p(Q+) = p((mu-1)/2); "
-            f"W_rho is singular-free iff rho_max < sqrt(3/2) (claim sec5.2-singular-free); printed vs derived: {check.evidence}"
+            f"strategy 1's rho_max (the cube's upper joint end {text(recipe(1)['rho_max'])}, eq. (39)) equated to "
+            f"{text(gi.regular_rho_max())}, the limit of a singularity-free W_rho (claim sec5.2-singular-free), and solved for mu; "
+            f"printed vs derived: {check.evidence}"
         ),
     )
+
+
+def _strategy2_claim() -> Claim:
     star = gi.constants()["mu_star"][0]
-    yield verdict_from(
+    rows, ok = [], True
+    for m in (0.45, 0.5, 0.53, 0.55, 0.6, 0.8):
+        found = ranges.transmission(joint_box(unit_design(2, sp.Float(m, 30))))
+        within = float(found.low) >= m * (1 - 1e-9) and float(found.high) <= (1 / m) * (1 + 1e-9)
+        ok &= within == (m > star)
+        rows.append(f"mu = {m}: mu(W_rho) = [{float(found.low):.6f}, {float(found.high):.6f}] ({'within' if within else 'out of'} [mu, 1/mu])")
+    return verdict_from(
         "sec5.3-strategy2-0.54",
         SECTION_CUBE,
         "Strategy 2: W_rho out of specification (outside the cube) iff mu < 0.54",
         f"out of specification if mu < {printed.STRATEGY2_THRESHOLD}",
-        f"W_rho = Q-axis joint limits meets [mu, 1/mu] iff rho(Q-) >= the R- bound of (36b), i.e. mu >= mu* = {gi.digits(star, 10)}",
-        holds=rounds_to(gi.digits(star, 10), printed.STRATEGY2_THRESHOLD),
-        method="symbolic",
+        f"W_rho of the Q-axis limits meets [mu, 1/mu] iff mu >= mu* = {gi.digits(star, 10)}",
+        holds=rounds_to(gi.digits(star, 10), printed.STRATEGY2_THRESHOLD) and ok,
+        method="numeric",
         evidence=(
-            "strategy 2 keeps the Q-axis limits of (38); for mu > 1/2 the Q- bound (3mu-1)/sqrt(6mu^2-4mu+2) of (38) is the "
-            "larger, and it is below the R- bound of (36b) exactly for mu < mu* (claim mu-star), where mu_max(R-) > 1/mu"
+            "strategy 2 keeps the Q-axis limits of (38); its W_rho meets the bounds exactly where the Q-axis limit rho(Q-) is at "
+            "least the R- limit of (36b), i.e. for mu >= mu* (claims eq36b, mu-star). "
+            f"{ranges.SEARCH} of strategy 2's W_rho: " + "; ".join(rows) + f" (switch at mu*: {ok})"
         ),
     )
 
@@ -209,29 +263,33 @@ def _cube_claims() -> Iterator[Claim]:
 def _proposition_claims() -> Iterator[Claim]:
     rows1, rows2, rowsc, ok1, ok2, okc = [], [], [], True, True, True
     tolerance = 1e-9
+    largest = cube.largest_cube()
     for m in MU_GRID:
         value = sp.Float(m, 30)
-        s1, s2, s3 = (unit_design(k, value) for k in (1, 2, 3))
+        s1, s2, s3 = (unit_design(k, value) for k in STRATEGIES)
         # Proposition 1: the cube with vertices Q+, Q- (strategy 1's cube) stays within [mu, 1/mu]
-        low, high, *_ = sampled_cube(float(s1["p_min"]), float(s1["p_max"]))
+        found = ranges.transmission(cartesian_cube(s1))
+        low, high = float(found.low), float(found.high)
         ok1 &= low >= m * (1 - tolerance) and high <= (1 / m) * (1 + tolerance)
         rows1.append(f"{m}: [{low:.6f}, {high:.6f}]")
-        # Proposition 2: the cube [p(Q-), rho(Q+) - 1] fits W_rho of the Q-axis limits, and a grown one does not
+        # Proposition 2: the largest cube in the Q-axis joint limits has the vertices Q-, Q*+ (p = rho(Q+) - 1)
+        q = step_one(2)
+        vertices = [float(q["p_Q-"].subs(mu, value)), float(q["rho_Q+"].subs(mu, value)) - 1]
+        derived = [float(e.subs({cube.r_lo: s2["rho_min"], cube.r_hi: s2["rho_max"]})) for e in largest]
+        same = all(abs(a - b) < 1e-12 for a, b in zip(vertices, derived))
         lo, hi = float(s2["rho_min"]), float(s2["rho_max"])
-        _, _, rmin, rmax = sampled_cube(float(s2["p_min"]), float(s2["p_max"]))
-        fits = rmin >= lo - 1e-12 and rmax <= hi + 1e-12
-        eps = 1e-4
-        _, _, gmin, _ = sampled_cube(float(s2["p_min"]) - eps, float(s2["p_max"]))
-        _, _, _, gmax = sampled_cube(float(s2["p_min"]), float(s2["p_max"]) + eps)
-        ok2 &= fits and gmin < lo and gmax > hi
-        rows2.append(f"{m}: fits {fits}, grown down leaves {gmin < lo}, grown up leaves {gmax > hi}")
+        fits = ranges.joint_values(cartesian_cube(s2))
+        grown_down = ranges.joint_values(Box(derived[0] - GROWTH, derived[1], "cartesian"))
+        grown_up = ranges.joint_values(Box(derived[0], derived[1] + GROWTH, "cartesian"))
+        inside = float(fits.low) >= lo - 1e-12 and float(fits.high) <= hi + 1e-12
+        ok2 &= same and inside and float(grown_down.low) < lo and float(grown_up.high) > hi
+        rows2.append(f"{m}: vertices {same}, fits {inside}, grown down leaves {float(grown_down.low) < lo}, grown up leaves {float(grown_up.high) > hi}")
         # Corollary: strategy 3's W_rho meets the bounds, and so does its cube
-        jl, jh, _ = sampled_joint_box(float(s3["rho_min"]), float(s3["rho_max"]))
-        cl, ch, *_ = sampled_cube(float(s3["p_min"]), float(s3["p_max"]))
+        joint, cubic = ranges.transmission(joint_box(s3)), ranges.transmission(cartesian_cube(s3))
+        jl, jh, cl, ch = float(joint.low), float(joint.high), float(cubic.low), float(cubic.high)
         okc &= jl >= m * (1 - tolerance) and jh <= (1 / m) * (1 + tolerance) and cl >= jl - tolerance and ch <= jh + tolerance
         rowsc.append(f"{m}: W_rho [{jl:.6f}, {jh:.6f}], cube [{cl:.6f}, {ch:.6f}]")
-    method = "numeric"
-    sampling = f"sampled on {GRID}x{GRID} grids per face and an 11^3 interior grid, mu in {MU_GRID[0]}..{MU_GRID[-1]} ({len(MU_GRID)} values)"
+    sampling = f"{ranges.SEARCH}; mu in {MU_GRID[0]}..{MU_GRID[-1]} ({len(MU_GRID)} values)"
     yield verdict_from(
         "prop1",
         SECTION_CUBE,
@@ -239,7 +297,7 @@ def _proposition_claims() -> Iterator[Claim]:
         "if mu(p) in [mu, 1/mu] at Q+, Q- then throughout W_p with vertices Q+, Q- (and vice versa)",
         "transmission factors over the cube [p(Q-), p(Q+)]^3 of the Q-axis technique",
         holds=ok1,
-        method=method,
+        method="numeric",
         evidence=f"{sampling}; range over each cube: " + "; ".join(rows1) + ". The converse holds since Q+, Q- are vertices of the cube",
     )
     yield verdict_from(
@@ -247,10 +305,14 @@ def _proposition_claims() -> Iterator[Claim]:
         SECTION_CUBE,
         "Proposition 2: the largest cube in W_rho(Q+, Q-) has vertices Q*+ and Q-, p(Q*+) = rho(Q+) - 1",
         "largest cube enclosed in W_rho has vertices Q*+ in [Q+Q-] and Q-, p(Q*+) = rho(Q+) - 1",
-        "the cube [p(Q-), rho(Q+) - 1]^3 maps inside [rho(Q-), rho(Q+)]^3 and no longer does when grown by 1e-4 at either end",
+        f"the largest cube in [rho_min, rho_max]^3 has p_min = {text(largest[0])}, p_max = {text(largest[1])} (cube.largest_cube)",
         holds=ok2,
-        method=method,
-        evidence=f"{sampling}, joint values of the cube by (3): " + "; ".join(rows2) + ". Placements off the diagonal are checked in the tests",
+        method="numeric",
+        evidence=(
+            f"the derived largest cube of the Q-axis joint limits against the vertices p(Q-), rho(Q+) - 1 (within 1e-12), and the "
+            f"joint values it spans ({sampling}) inside the limits, leaving them when grown by {GROWTH:g} at either end: "
+            + "; ".join(rows2) + ". Placements off the diagonal are checked in the tests"
+        ),
     )
     yield verdict_from(
         "corollary",
@@ -259,54 +321,21 @@ def _proposition_claims() -> Iterator[Claim]:
         "if [mu, 1/mu] holds in W_rho(Q+, Q-) then in W_p(Q*+, Q-), p(Q*+) = rho(Q+) - 1",
         "strategy 3's W_rho (limits of (36)) and its largest cube",
         holds=okc,
-        method=method,
+        method="numeric",
         evidence=f"{sampling}: " + "; ".join(rowsc),
     )
 
 
-def _step_one_vertices(strategy: int) -> dict[sp.Expr, sp.Expr]:
-    """Table 3, step (i): the vertices Q+, Q- of each strategy as closed forms in mu.
-
-    Strategies 1 and 2 take them from the Q-axis technique (16); strategy 3 from the bounds (38)
-    over the whole W_rho, whose Q- is the larger of the Q- and R- bounds.
-    """
-    if strategy in (1, 2):
-        q = qaxis()
-        return {printed.rho_Qp: q["rho_Q+"], printed.rho_Qm: q["rho_Q-"], printed.p_Qp: q["p_Q+"], printed.p_Qm: q["p_Q-"]}
-    lim = gi.symmetric_limits()
-    vertex = cp.coordinate_of_limit("Q")
-    rho_minus = sp.Max(lim["Q-"], lim["R-"])
-    return {printed.rho_Qp: lim["Q+"], printed.rho_Qm: rho_minus, printed.p_Qp: vertex.subs(cp.r, lim["Q+"]), printed.p_Qm: vertex.subs(cp.r, rho_minus)}
-
-
-def _table3_row(strategy: int) -> list[sp.Expr]:
-    """(rho_min, rho_max, p_min, p_max) of a strategy from the geometry, not from Table 3.
-
-    Strategy 1 keeps the cube with vertices Q+, Q- and takes the joint range it spans by (3):
-    its smallest value at the vertex Q- and its largest at the face point (p(Q+), 0, 0) (eq. 39).
-    Strategies 2 and 3 keep the joint limits of Q+, Q- and the largest cube inside them (Proposition 2):
-    its upper vertex has the coordinate of the face point S+ at rho_max, by (1).
-    """
-    v = _step_one_vertices(strategy)
-    ik_x = kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)[0]
-
-    def at(point: tuple[sp.Expr, ...]) -> sp.Expr:
-        return ik_x.subs(dict(zip(P, point)))
-
-    p_minus, p_plus = v[printed.p_Qm], v[printed.p_Qp]
-    if strategy == 1:
-        return [at((p_minus, p_minus, p_minus)), at((p_plus, 0, 0)), p_minus, p_plus]
-    return [v[printed.rho_Qm], v[printed.rho_Qp], p_minus, cp.coordinate_of_limit("S").subs(cp.r, v[printed.rho_Qp])]
-
-
 def _table3_claim() -> Claim:
-    paper = sp.Matrix([list(printed.TABLE3[k][0]) for k in (1, 2, 3)])
-    substituted = sp.Matrix([[e.subs(_step_one_vertices(k)) for e in printed.TABLE3[k][0]] for k in (1, 2, 3)])
-    derived = sp.Matrix([_table3_row(k) for k in (1, 2, 3)])
+    names = ("rho_min", "rho_max", "p_min", "p_max")
+    symbols = {"rho_Q+": printed.rho_Qp, "rho_Q-": printed.rho_Qm, "p_Q+": printed.p_Qp, "p_Q-": printed.p_Qm}
+    paper = sp.Matrix([list(printed.TABLE3[k][0]) for k in STRATEGIES])
+    substituted = sp.Matrix([[e.subs({symbols[n]: v for n, v in step_one(k).items()}) for e in printed.TABLE3[k][0]] for k in STRATEGIES])
+    derived = sp.Matrix([[recipe(k)[n] for n in names] for k in STRATEGIES])
     check = check_equal(substituted, derived, {mu: (sp.Rational(1, 5), sp.Rational(95, 100))})
     threshold_values = {1: sp.N(gi.strategy1_threshold(), 20), 2: gi.digits(gi.constants()["mu_star"][0], 20)}
     thresholds = {k: rounds_to(threshold_values[k], printed.TABLE3_THRESHOLDS[k]) for k in (1, 2)}
-    half = {k: [float(sp.N(e.subs(mu, printed.SEC6_MU))) for e in derived.row(k - 1)] for k in (1, 2, 3)}
+    half = {k: [float(sp.N(e.subs(mu, printed.SEC6_MU))) for e in derived.row(k - 1)] for k in STRATEGIES}
     return verdict_from(
         "table3",
         SECTION_CUBE,
@@ -317,8 +346,10 @@ def _table3_claim() -> Claim:
         method=check.method,
         evidence=(
             "rows (rho_min, rho_max, p_min, p_max) for strategies 1-3; printed rows with Q+, Q- of step (i) substituted "
-            "(Q-axis technique (16) for #1, #2; the W_rho bounds (38) for #3) vs the geometry: #1 the joint range of the "
-            "cube by (3) at Q- and at (p(Q+), 0, 0), #2 and #3 the largest cube inside the joint limits (S+ coordinate by (1)); "
+            "(the Q-axis technique, the derived (16), for #1, #2; the limits over W_rho of (36) for #3) vs the geometry of "
+            "derivations/cube.py: #1 keeps the cube with vertices Q+, Q- (its p columns are step (ii)) and its joint limits are "
+            "the range that cube spans; #2 and #3 keep the joint limits of step (i) (their rho columns) and their cube is the "
+            f"largest inside them, p_min = {text(cube.largest_cube()[0])}, p_max = {text(cube.largest_cube()[1])}; "
             f"{check.evidence}. Remarks: strategy 1's threshold {float(threshold_values[1]):.6f} rounds to "
             f"{printed.TABLE3_THRESHOLDS[1]} ({thresholds[1]}; claim sec5.3-threshold), strategy 2's mu* = "
             f"{float(threshold_values[2]):.6f} rounds to {printed.TABLE3_THRESHOLDS[2]} ({thresholds[2]}; claim "
@@ -329,86 +360,105 @@ def _table3_claim() -> Claim:
     )
 
 
-def _numbers(value) -> str:
-    return f"{float(value):.6f}"
+@cache
+def example_designs() -> dict[int, dict[str, sp.Expr]]:
+    """The three unit designs of Section 6 (mu = 1/2), exact."""
+    return {k: unit_design(k, printed.SEC6_MU) for k in STRATEGIES}
 
 
-def _example_claims() -> Iterator[Claim]:
-    half = printed.SEC6_MU
-    designs = {k: unit_design(k, half) for k in (1, 2, 3)}
-    q = designs[2]
+@cache
+def joint_space_range(strategy: int) -> tuple[float, float, ranges.Range, tuple[sp.Expr, sp.Expr] | None]:
+    """(mu_min, mu_max, the searched range, singular witness) over W_rho of a Section 6 design; mu_max is inf when singular."""
+    d = example_designs()[strategy]
+    found = ranges.transmission(joint_box(d))
+    witness = singular_witness(d["rho_min"], d["rho_max"])
+    return float(found.low), float("inf") if witness else float(found.high), found, witness
+
+
+def _space_claims() -> Iterator[Claim]:
+    """Section 6's J-Spaces (joint boxes) and C-Spaces (cubes): interval, width and the transmission range over the whole set."""
+    d = example_designs()
     spaces = {
-        "J-Space0": ((q["rho_min"], q["rho_max"]), joint_space_range(q["rho_min"], q["rho_max"])),
-        "C-Space0": ((designs[1]["p_min"], designs[1]["p_max"]), cube_range(designs[1]["p_min"], designs[1]["p_max"])),
-        "J-Space1": ((designs[1]["rho_min"], designs[1]["rho_max"]), (joint_space_range(q["rho_min"], q["rho_max"])[0], sp.oo)),
-        "C-Space2": ((designs[2]["p_min"], designs[2]["p_max"]), cube_range(designs[2]["p_min"], designs[2]["p_max"])),
-        "J-Space3": ((designs[3]["rho_min"], designs[3]["rho_max"]), joint_space_range(designs[3]["rho_min"], designs[3]["rho_max"])),
-        "C-Space3": ((designs[3]["p_min"], designs[3]["p_max"]), cube_range(designs[3]["p_min"], designs[3]["p_max"])),
+        "J-Space0": (d[2], "joint"),
+        "C-Space0": (d[1], "cartesian"),
+        "J-Space1": (d[1], "joint"),
+        "C-Space2": (d[2], "cartesian"),
+        "J-Space3": (d[3], "joint"),
+        "C-Space3": (d[3], "cartesian"),
     }
-    for name, ((lo, hi), (mlo, mhi)) in spaces.items():
-        (plo, phi), pwidth, (pmlo, pmhi) = printed.SEC6[name]
-        values = [sp.N(v, 20) for v in (lo, hi, hi - lo, mlo)] + [mhi if mhi == sp.oo else sp.N(mhi, 20)]
-        wanted = [plo, phi, pwidth, pmlo, pmhi]
-        agree = [rounds_to(v if v != sp.oo else float("inf"), w) for v, w in zip(values, wanted)]
-        wrong = [f"{w} (derived {_numbers(v) if v != sp.oo else 'inf'})" for v, w, a in zip(values, wanted, agree) if not a]
-        singular = name == "J-Space1" and sp.N(hi) > sp.sqrt(sp.Rational(3, 2))
-        yield verdict_from(
-            f"sec6-{name}",
-            SECTION_EXAMPLE,
-            f"Section 6, {name}: range, width and transmission factors (mu in [0.5, 2])",
-            f"[{plo}, {phi}], width {pwidth}, mu in [{pmlo}, {pmhi}]",
-            f"[{text(sp.nsimplify(lo))}, {text(sp.nsimplify(hi))}] = [{_numbers(lo)}, {_numbers(hi)}], width {_numbers(hi - lo)}, "
-            f"mu in [{_numbers(mlo)}, {'inf' if mhi == sp.oo else _numbers(mhi)}]",
-            holds=all(agree),
-            method="symbolic",
-            corrected="; ".join(wrong) or None,
-            evidence=(
-                "closed forms of Table 3 at mu = 1/2; the mu range from the critical points (W_rho: Q-, Q+, R-, exact above rho_RQ; "
-                "cube: its Q-axis vertices, Proposition 1), cross-checked by brute force in tests/test_design.py"
-                + ("; W_rho contains the flat singularity (rho_max > sqrt(3/2)), so mu_max is unbounded" if singular else "")
-                + (". The printed label 'mu(W_p)' of J-Space0 must read mu(W_rho): [0.50, 2.16] is the joint space's range" if name == "J-Space0" else "")
-            ),
-        )
-    # the software constraint of strategy 1
-    s1 = designs[1]
-    sum_max = float(3 * q["rho_max"])
-    low, high, margin = sampled_joint_box(float(s1["rho_min"]), float(s1["rho_max"]), sum_max)
+    for name, (design, kind) in spaces.items():
+        yield _space_claim(name, design, kind)
+
+
+def _space_claim(name: str, design: dict[str, sp.Expr], kind: str) -> Claim:
+    lo, hi = (design["rho_min"], design["rho_max"]) if kind == "joint" else (design["p_min"], design["p_max"])
+    found = ranges.transmission(joint_box(design) if kind == "joint" else cartesian_cube(design))
+    witness = singular_witness(lo, hi) if kind == "joint" else None
+    (plo, phi), pwidth, (pmlo, pmhi) = printed.SEC6[name]
+    exact = [rounds_to(sp.N(v, 20), w) for v, w in zip((lo, hi, hi - lo), (plo, phi, pwidth))]
+    low_ok = found.low.rounds_to(pmlo)
+    high_ok = pmhi == "inf" if witness else found.high.rounds_to(pmhi)
+    high_text = "inf" if witness else _numbers(float(found.high))
+    wrong = [f"{w} (derived {_numbers(v)})" for v, w, a in zip((lo, hi, hi - lo), (plo, phi, pwidth), exact) if not a]
+    wrong += [] if low_ok else [f"mu_min {pmlo} (derived {_numbers(float(found.low))})"]
+    wrong += [] if high_ok else [f"mu_max {pmhi} (derived {high_text})"]
+    return verdict_from(
+        f"sec6-{name}",
+        SECTION_EXAMPLE,
+        f"Section 6, {name}: range, width and transmission factors (mu in [0.5, 2])",
+        f"[{plo}, {phi}], width {pwidth}, mu in [{pmlo}, {pmhi}]",
+        f"[{text(sp.nsimplify(lo))}, {text(sp.nsimplify(hi))}] = [{_numbers(lo)}, {_numbers(hi)}], width {_numbers(hi - lo)}, "
+        f"mu in [{_numbers(float(found.low))}, {high_text}]",
+        holds=not wrong,
+        method=found.method,
+        corrected="; ".join(wrong) or None,
+        evidence=(
+            f"the recipe of Table 3 at mu = 1/2 (exact); the mu range over the whole {'joint box' if kind == 'joint' else 'cube'} "
+            f"({found.how}): lowest at {tuple(round(v, 6) for v in found.low.where)}"
+            + (
+                f"; singular: the point rho = {text(witness[0])} (1, 1, 1) (the flat singularity P2) lies in the box and has "
+                f"det J^-1 = {text(witness[1])} (the derived (6) along the Q-axis), so mu_max is unbounded"
+                if witness
+                else f", highest at {tuple(round(v, 6) for v in found.high.where)}"
+            )
+            + ("; cross-checked by brute force in tests/test_design.py")
+            + (". The printed label 'mu(W_p)' of J-Space0 must read mu(W_rho): [0.50, 2.16] is the joint space's range" if name == "J-Space0" else "")
+        ),
+    )
+
+
+def _software_limit_claim() -> Claim:
+    s1 = example_designs()[1]
+    cut = joint_box(s1, cut=True)
+    found, margin = ranges.transmission(cut), ranges.assembly_margin(cut)
     plow, phigh = printed.SEC6_SOFTWARE_LIMIT[1]
     small = unit_design(1, sp.Rational(1, 4))  # the same remedy for mu = 1/4
-    small_margin = sampled_joint_box(float(small["rho_min"]), float(small["rho_max"]), float(3 * unit_design(2, sp.Rational(1, 4))["rho_max"]))[2]
-    yield verdict_from(
+    small_margin = ranges.assembly_margin(joint_box(small, cut=True))
+    return verdict_from(
         "sec6-software-limit",
         SECTION_EXAMPLE,
         "Strategy 1: the software limit rho_x + rho_y + rho_z <= 3 rho(Q+) removes the singularities and restores [0.50, 2.16]",
         f"rho_x + rho_y + rho_z <= {printed.SEC6_SOFTWARE_LIMIT[0]}: singularity-free, mu in [{plow}, {phigh}]",
-        f"lowest assembly margin {margin:.6f} > 0; mu in [{low:.6f}, {high:.6f}]",
-        holds=margin > 0 and rounds_to(low, plow) and rounds_to(high, phigh),
-        method="numeric",
+        f"rho_x + rho_y + rho_z <= {text(software_limit())} at r = rho(Q+): lowest assembly margin {float(margin):.6f} > 0; "
+        f"mu in [{float(found.low):.6f}, {float(found.high):.6f}]",
+        holds=float(margin) > 0 and found.low.rounds_to(plow) and found.high.rounds_to(phigh),
+        method=found.method,
         evidence=(
-            f"J-Space1 cut by the plane, sampled on {GRID}x{GRID} face and plane grids and an interior grid; the runtime's refined "
-            f"search gives the same to 1e-4 (tests). Not general: for mu = 1/4 the same limit leaves assembly margin {small_margin:.4f} "
-            "<= 0 (singular points remain); the runtime finds the remedy failing below mu ~ 0.293"
+            f"the joint sum at the vertex Q+ ({text(software_limit())} at the Q point of joint value r); J-Space1 cut by the plane: "
+            f"{found.how}. Not general: for mu = 1/4 the same limit leaves assembly margin {float(small_margin):.4f} <= 0 "
+            "(singular points remain); the runtime finds the remedy failing below mu ~ 0.293"
         ),
     )
-    yield from _table4_claims(designs)
 
 
-def _bound(value: sp.Expr) -> str:
-    return "inf" if value == sp.oo else f"{float(sp.N(value)):.4f}"
-
-
-def _scale(design: dict[str, sp.Expr]) -> sp.Expr:
-    """eta = c / delta_p for c = 1: the link length that makes the unit design's cube edge equal to c."""
-    return 1 / (design["p_max"] - design["p_min"])
-
-
-def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
-    etas = {k: _scale(d) for k, d in designs.items()}
-    stated = {k: 1 / (d["rho_max"] - d["rho_min"]) for k, d in designs.items()}
+def _scaling_claim() -> Claim:
+    d = example_designs()
+    etas = {k: scale(v) for k, v in d.items()}
+    stated = {k: 1 / (v["rho_max"] - v["rho_min"]) for k, v in d.items()}
     printed_etas = printed.SEC6_ETA[1]
     match_delta_p = all(rounds_to(sp.N(etas[k], 20), printed_etas[k - 1]) for k in etas)
     match_delta_rho = all(rounds_to(sp.N(stated[k], 20), printed_etas[k - 1]) for k in stated)
-    yield verdict_from(
+    return verdict_from(
         "sec6-scaling",
         SECTION_EXAMPLE,
         "The scaling factor eta = c/delta_rho (1.553, 1.704, 1.764 for c = 1)",
@@ -417,48 +467,54 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         holds=match_delta_rho,
         method="symbolic",
         corrected="eta = c/delta_p (the cube edge over the normalised Cartesian edge), which gives the printed values" if match_delta_p else None,
-        evidence="both rules evaluated on the closed-form unit designs at mu = 1/2; only c/delta_p reproduces the printed values and Table 4",
+        evidence="both rules evaluated on the unit designs of the recipe at mu = 1/2 (exact); only c/delta_p reproduces the printed values and Table 4",
     )
-    rows, wrong = [], []
-    for k, d in designs.items():
-        eta = etas[k]
+
+
+def _table4_claim() -> Claim:
+    rows, wrong, method = [], [], "symbolic"
+    for k, d in example_designs().items():
+        eta = scale(d)
         lo, hi = d["rho_min"], d["rho_max"]
-        cube_mu = cube_range(d["p_min"], d["p_max"])
-        joint_mu = None if k == 1 else joint_space_range(lo, hi)
-        derived = [eta, eta * lo, eta * hi, eta * (hi - lo), 1 / (eta * (hi - lo)), *cube_mu]
-        wanted = [*printed.TABLE4[k][:5], *printed.TABLE4[k][5]]
-        if joint_mu is not None:
-            derived += list(joint_mu)
-            wanted += list(printed.TABLE4[k][6])
-        names = ["L", "rho_min", "rho_max", "delta_rho", "c/delta_rho", "mu(W_p) min", "mu(W_p) max", "mu(W_rho) min", "mu(W_rho) max"]
-        for n, v, w in zip(names, derived, wanted):
-            if not rounds_to(sp.N(v, 20), w):
-                wrong.append(f"#{k} {n}: printed {w}, derived {sp.N(v, 8)}")
-        rows.append(f"#{k}: " + ", ".join(f"{n} {float(sp.N(v)):.5f}" for n, v in zip(names, derived)) + ("; W_rho singular" if k == 1 else ""))
-    yield verdict_from(
+        cubic = ranges.transmission(cartesian_cube(d))
+        method = cubic.method
+        exact = [eta, eta * lo, eta * hi, eta * (hi - lo), 1 / (eta * (hi - lo))]
+        printed_row = printed.TABLE4[k]
+        cells = [(n, rounds_to(sp.N(v, 20), w), w, float(v)) for n, v, w in zip(COLUMNS, exact, printed_row[:5])]
+        cells += [(n, e.rounds_to(w), w, float(e)) for n, e, w in zip(COLUMNS[5:7], (cubic.low, cubic.high), printed_row[5])]
+        j_low, j_high, joint, witness = joint_space_range(k)
+        if printed_row[6] is None:
+            cells.append(("mu(W_rho)", witness is not None, "singularity", float("inf") if witness else j_high))
+        else:
+            cells += [(n, e.rounds_to(w), w, float(e)) for n, e, w in zip(COLUMNS[7:], (joint.low, joint.high), printed_row[6])]
+            cells.append(("mu(W_rho) regular", witness is None, "regular", 0.0 if witness is None else float("inf")))
+        wrong += [f"#{k} {n}: printed {w}, derived {v:.8g}" for n, ok, w, v in cells if not ok]
+        rows.append(f"#{k}: " + ", ".join(f"{n} {v:.5f}" for n, _, _, v in cells))
+    return verdict_from(
         "table4",
         SECTION_EXAMPLE,
         "Table 4: parameters and performances for W_p = 1 x 1 x 1 and 0.5 <= mu <= 2.0",
         "; ".join(f"#{k}: " + ", ".join(map(str, v[:5])) for k, v in printed.TABLE4.items()),
         "; ".join(rows),
         holds=not wrong,
-        method="symbolic",
+        method=method,
         corrected="; ".join(wrong) or None,
-        evidence="closed-form unit designs scaled by eta = c/delta_p; mu ranges from the critical points (brute-force checked in the tests)",
+        evidence=(
+            "the recipe of Table 3 at mu = 1/2 scaled by eta = c/delta_p (exact); mu(W_p) and mu(W_rho) over the whole cube and "
+            f"joint box ({ranges.SEARCH}); #1's W_rho holds the flat singularity P2 (claim sec6-J-Space1); brute force in the tests"
+        ),
     )
+
+
+def _prototype_claim() -> Claim:
+    d = example_designs()
     prototype = printed.PROTOTYPE
-    cube = prototype["cube"]
-    lengths = [cube * etas[k] for k in (1, 2, 3)]
-    s1 = designs[1]
-    derived = {
-        "L": lengths,
-        "rho_min": cube * etas[1] * s1["rho_min"],
-        "rho_max": cube * etas[1] * s1["rho_max"],
-        "3rho_Q": cube * etas[1] * 3 * designs[2]["rho_max"],
-    }
+    size = prototype["cube"]
+    lengths = [size * scale(d[k]) for k in STRATEGIES]
+    derived = {k: size * scale(d[1]) * d[1][n] for k, n in (("rho_min", "rho_min"), ("rho_max", "rho_max"), ("3rho_Q", "rho_sum_max"))}
     checks = [rounds_to(sp.N(v, 20), w) for v, w in zip(lengths, prototype["L"])]
     checks += [rounds_to(sp.N(derived[k], 20), prototype[k]) for k in ("rho_min", "rho_max", "3rho_Q")]
-    yield verdict_from(
+    return verdict_from(
         "sec6-prototype",
         SECTION_EXAMPLE,
         "The prototype: 200 mm cube, [0.5, 2]: links 310.6, 340.9, 352.8 mm; rho in [126.8, 383.8] mm; 3 rho_Q = 1098.1 mm",
@@ -468,10 +524,14 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         holds=all(checks),
         method="symbolic",
         corrected=None if all(checks) else "see derived",
-        evidence="Table 3 at mu = 1/2 scaled by 200 mm/delta_p; strategy 1 for the joint limits and the software constraint",
+        evidence="the recipe of Table 3 at mu = 1/2 scaled by 200 mm/delta_p; strategy 1 for the joint limits and its software limit",
     )
-    shorter = 1 - lengths[0] / lengths[2]
-    yield verdict_from(
+
+
+def _shorter_claim() -> Claim:
+    d = example_designs()
+    shorter = 1 - scale(d[1]) / scale(d[3])
+    return verdict_from(
         "sec6-12-percent",
         SECTION_EXAMPLE,
         "Strategy 1 gives links about 12% shorter than strategy 3",
@@ -479,33 +539,39 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         f"1 - L1/L3 = {float(shorter):.5f}",
         holds=rounds_to(sp.N(shorter, 20), printed.SEC6_SHORTER),
         method="symbolic",
-        evidence="ratio of the closed-form link lengths",
+        evidence="ratio of the link lengths of the recipe at mu = 1/2",
     )
-    q_axis_low = joint_space_range(designs[2]["rho_min"], designs[2]["rho_max"])[0]  # strategy 1 keeps rho_min of Q-
-    ranges = {k: (q_axis_low, sp.oo) if k == 1 else joint_space_range(d["rho_min"], d["rho_max"]) for k, d in designs.items()}
-    ordered = sorted(designs, key=lambda k: float(etas[k]))
-    nested = all(
-        sp.N(ranges[a][0]) <= sp.N(ranges[b][0]) and (ranges[a][1] == sp.oo or sp.N(ranges[a][1]) >= sp.N(ranges[b][1]))
-        for a, b in zip(ordered, ordered[1:])
-    )
-    yield verdict_from(
+
+
+def _ordered_designs() -> list[int]:
+    return sorted(STRATEGIES, key=lambda k: float(scale(example_designs()[k])))
+
+
+def _range_shrinks_claim() -> Claim:
+    spans = {k: joint_space_range(k)[:2] for k in STRATEGIES}
+    ordered = _ordered_designs()
+    nested = all(spans[a][0] <= spans[b][0] + 1e-12 and spans[a][1] >= spans[b][1] - 1e-12 for a, b in zip(ordered, ordered[1:]))
+    method = joint_space_range(1)[2].method
+    return verdict_from(
         "sec6-range-shrinks",
         SECTION_EXAMPLE,
         "The transmission range outside the cube shrinks monotonically as the link length grows",
         "the range is decreased monotonously while the manipulator link length is increased",
-        "; ".join(f"#{k}: L = {float(etas[k]):.4f}, mu(W_rho) = [{_bound(ranges[k][0])}, {_bound(ranges[k][1])}]" for k in ordered),
+        "; ".join(f"#{k}: L = {float(scale(example_designs()[k])):.4f}, mu(W_rho) = [{_bound(spans[k][0])}, {_bound(spans[k][1])}]" for k in ordered),
         holds=nested,
-        method="symbolic",
-        evidence="the three designs of Table 4 ordered by L; each W_rho range is contained in the previous one",
+        method=method,
+        evidence=f"the three designs of Table 4 ordered by L; each W_rho range ({ranges.SEARCH}; #1 singular) contained in the previous one",
     )
-    points = {k: (float(etas[k]), float(sp.N(ranges[k][0])), float("inf") if ranges[k][1] == sp.oo else float(sp.N(ranges[k][1]))) for k in designs}
 
-    def dominates(a, b):  # L smaller, mu_min larger, mu_max smaller are better
-        better_or_equal = a[0] <= b[0] and a[1] >= b[1] and a[2] <= b[2]
-        return better_or_equal and a != b
+
+def _pareto_claim() -> Claim:
+    points = {k: (float(scale(example_designs()[k])), *joint_space_range(k)[:2]) for k in STRATEGIES}
+
+    def dominates(a: tuple[float, ...], b: tuple[float, ...]) -> bool:  # L smaller, mu_min larger, mu_max smaller are better
+        return a[0] <= b[0] and a[1] >= b[1] and a[2] <= b[2] and a != b
 
     undominated = not any(dominates(points[a], points[b]) for a in points for b in points if a != b)
-    yield verdict_from(
+    return verdict_from(
         "sec6-pareto",
         SECTION_EXAMPLE,
         "The three solutions are Pareto-optimal for (L, mu_min, mu_max)",
@@ -522,3 +588,45 @@ def _table4_claims(designs: dict[int, dict[str, sp.Expr]]) -> Iterator[Claim]:
         evidence=f"pairwise dominance among (L, mu_min(W_rho), mu_max(W_rho)) of the three designs: none dominated = {undominated}",
     )
 
+
+# --------------------------------------------------------------------------- code
+
+
+def module() -> Module:
+    p_lo, p_hi, r_lo, r_hi = cube.p_lo, cube.p_hi, cube.r_lo, cube.r_hi
+    return Module(
+        name="strategies",
+        source="strategies",
+        doc=(
+            "The geometry of the three design strategies (Table 3), unit manipulator: the joint range a cube spans (39),\n"
+            "the largest cube in a joint box (Proposition 2) and the software limit of Section 6."
+        ),
+        functions=(
+            Function(
+                "cube_joint_range",
+                (p_lo, p_hi),
+                cube.joint_range(),
+                "(lowest, highest) joint value over the cube [p_min, p_max]^3, p_min <= 0 <= p_max, eq. (39)\n"
+                "generalised: p_min + sqrt(1 - 2 max(p_min^2, p_max^2)) at a vertex next to Q-, p_max + 1 at the\n"
+                "face point S+ (strategy 1, step iii).",
+                ("p_min", "p_max"),
+            ),
+            Function(
+                "largest_cube",
+                (r_lo, r_hi),
+                cube.largest_cube(),
+                "(p_min, p_max) of the largest cube [p_min, p_max]^3 inside [rho_min, rho_max]^3, Proposition 2:\n"
+                "p_max = rho_max - 1, p_min the larger of the Q coordinate of eq. (17) at rho_min and\n"
+                "rho_min - sqrt(1 - 2 p_max^2) (strategies 2 and 3, step ii).",
+                ("rho_min", "rho_max"),
+            ),
+            Function(
+                "software_joint_sum_limit",
+                (cp.r,),
+                software_limit(),
+                "rho_x + rho_y + rho_z at the Q point of joint value r; at r = rho(Q+) it is strategy 1's software\n"
+                "limit rho_x + rho_y + rho_z <= 3 rho(Q+) of Section 6.",
+                ("r",),
+            ),
+        ),
+    )

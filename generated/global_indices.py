@@ -6,13 +6,13 @@ and the curves phi_QQ, phi_RQ (28), (30).
 """
 import numpy
 
-# root of 3*mu**3 - 17*mu**2 + 12*mu - 2 = 0 where the Q- and R- bounds of (36b) meet (not squared)
+# root of 3*mu**3 - 17*mu**2 + 12*mu - 2 = 0 where the R- and Q- bounds of (36b) meet (not squared)
 mu_star = '0.538707493512651183224091983577019355168425333574775461736655'
 
 # largest singular value at S- equals that at R- (the point formulas (26), (22))
 rho_SR = '0.109269821136233947468532722631572281195203855784527885880615'
 
-# largest singular value at R- (22) equals 1 + 2chi at Q- (7)
+# largest singular value at R- (22) equals that at Q- (7)
 rho_RQ = '0.223972457690187803705724652092053145431929998589158124107194'
 
 # 1/lambda_max at S- for rho_min = rho_SR
@@ -21,17 +21,20 @@ mu_min_at_rho_SR = '0.3231506538078441621932375290192868818343542905731318747417
 # 1/lambda_max at R- for rho_min = rho_RQ
 mu_min_at_rho_RQ = '0.421019052539112439755225425586268708247679937802954463926552'
 
-# mu*/sqrt(mu*^2 - 2mu* + 2), eq. (36b) at mu*
+# Max(mu/sqrt((mu - 1)**2 + 1), sqrt(2)*(3*mu - 1)/(2*sqrt(2*mu**2 + (mu - 1)**2))), eq. (36b) at mu*
 rho_min_at_mu_star = '0.489170292152312603123097298285864868445669093966183025250452'
 
-# (3 - mu*)/sqrt(2mu*^2 - 4mu* + 6), eq. (36a) at mu*
+# sqrt(2)*(-mu + 3)/(2*sqrt((mu - 1)**2 + 2)), eq. (36a) at mu*
 rho_max_at_mu_star = '1.16997896963999116632786711920926675207358909347380459939595'
 
-# -sqrt(2)*sqrt(-2 + sqrt(6))/2 + 1: strategy 1's rho_max = 1 + p(Q+) reaches sqrt(3/2), Section 5.3
+# -sqrt(2)*sqrt(-2 + sqrt(6))/2 + 1: strategy 1's rho_max = 1 + p(Q+) reaches sqrt(6)/2, Section 5.3
 mu_strategy1_singular = '0.525927356419304606697759927954224504726710365416387917658152'
 
 # the names above, in the order of the paper
 CONSTANTS = ('mu_star', 'rho_SR', 'rho_RQ', 'mu_min_at_rho_SR', 'mu_min_at_rho_RQ', 'rho_min_at_mu_star', 'rho_max_at_mu_star', 'mu_strategy1_singular')
+
+# sqrt(6)/2: W_rho (rho_min <= 1) meets the parallel singularity iff rho_max >= this (sec5.2-singular-free)
+RHO_MAX_REGULAR = 1.224744871391589
 
 
 def symmetric_rho_max(mu):

@@ -4,6 +4,9 @@
 """
 import numpy
 
+# (-1/2, 1): the parallel singularities P2, P1 of the Q-axis, roots of det J^-1(chi) (eq7-interval); the Q-axis is regular between them
+QAXIS_SINGULAR_CHI = (-0.5, 1.0)
+
 
 def inverse_jacobian(px, py, pz, rx, ry, rz):
     """J^-1 = d rho / d p at the tool point p with joint values rho, eq. (5); shape (..., 3, 3).

@@ -25,6 +25,33 @@ def inverse_kinematics(px, py, pz, L, sx, sy, sz):
     )
 
 
+def inverse_kinematics_radicands(px, py, pz, L):
+    """The radicands L^2 - p_j^2 - p_k^2 of eq. (3): >= 0 inside the cylinders C_L, 0 on the serial singularity.
+    """
+    # Intermediate terms (4)
+    _x0 = py**2
+    _x1 = -L**2
+    _x2 = _x1 + pz**2
+    _x3 = px**2
+
+    # Output terms
+    return (
+        -_x0 - _x2,
+        -_x2 - _x3,
+        -_x0 - _x1 - _x3,
+    )
+
+
+def sphere_margin(px, py, pz, L):
+    """L^2 - |p|^2: positive inside the sphere |p| = L of Section 3.1 (a radicand of eq. (3) minus
+    the square of its own coordinate).
+    """
+    # Intermediate terms (0)
+
+    # Output terms
+    return L**2 - px**2 - py**2 - pz**2
+
+
 def direct_kinematics(rx, ry, rz, L, m):
     """Tool point (p_x, p_y, p_z) of the joint values rho, eq. (4).
 

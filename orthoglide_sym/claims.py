@@ -8,7 +8,8 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
-VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending")
+VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "definition")
+"""Every verdict of the record, in the order of the summaries; "definition" marks what the paper defines rather than claims."""
 
 
 @cache

@@ -14,14 +14,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from . import criteria
 from .criteria import Criterion
 from .errors import InfeasibleDesignError
 from .extremes import Box, extreme
-from .generated import critical_points as _cp
 from .generated import global_indices as _gi
+from .generated import strategies as _gs
 from .indices import is_singular
 from .qaxis import limits_for
 from .validate import MAX_LENGTH, integer, length
@@ -50,32 +48,6 @@ def criterion(**given: Any) -> Criterion:
     spec = criteria.criterion(**given)
     limits_for(spec)
     return spec
-
-
-# ------------------------------------------------------------------------------------------- geometry
-
-
-def cube_joint_range(p_min: float, p_max: float) -> tuple[float, float]:
-    """Joint values spanned by the cube [p_min, p_max]^3 (p_min <= 0 <= p_max), eq. (39) generalised.
-
-    The smallest, p_min + sqrt(1 - 2 max(p_min^2, p_max^2)), is at a vertex next to Q-; the largest,
-    p_max + 1, at the face point S+ of the cube (the other two coordinates 0).
-    """
-    m = max(p_min**2, p_max**2)
-    return p_min + float(np.sqrt(1.0 - 2.0 * m)), p_max + 1.0
-
-
-def largest_cube(rho_min: float, rho_max: float) -> tuple[float, float]:
-    """The largest cube inside W_rho (Proposition 2): p_max = rho_max - 1 and the smallest p_min it allows.
-
-    With |p_min| >= p_max the binding vertex is Q-, p_min = p(Q-) of eq. (17); otherwise the vertex
-    (p_min, p_max, p_max) binds, p_min = rho_min - sqrt(1 - 2 p_max^2).
-    """
-    p_max = rho_max - 1.0
-    p_min = float(_cp.q_point_coordinate(rho_min))
-    if -p_min < p_max:
-        p_min = rho_min - float(np.sqrt(1.0 - 2.0 * p_max**2))
-    return p_min, p_max
 
 
 def bisect_monotone(ok: Callable[[float], bool], bad: float, good: float) -> float:
@@ -149,12 +121,12 @@ def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, fl
     """(rho_min, rho_max, p_min, p_max, rho_sum_max) of the unit manipulator, Table 3."""
     q = limits_for(spec)
     if strategy == 1:
-        # cube with vertices Q+, Q-; joint limits widened to contain it, eq. (39)
+        # cube with vertices Q+, Q-; joint limits widened to the range it spans, eq. (39)
         p_min, p_max = q.p_min, q.p_max
-        rho_min, rho_max = cube_joint_range(p_min, p_max)
-        # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+); it removes the singularities only
+        rho_min, rho_max = (float(v) for v in _gs.cube_joint_range(p_min, p_max))
+        # the software limit of Section 6 (the joint sum at Q+); it removes the singularities only
         # for mu above ~0.2929 (tests): below, no limit on the joint sum helps and none is reported
-        sum_max: float | None = 3.0 * q.rho_max
+        sum_max: float | None = float(_gs.software_joint_sum_limit(q.rho_max))
         if not is_singular(Box(rho_min, rho_max)) or is_singular(Box(rho_min, rho_max, rho_sum_max=sum_max)):
             sum_max = None
         return rho_min, rho_max, p_min, p_max, sum_max
@@ -165,7 +137,7 @@ def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, fl
         rho_min, rho_max = float(_gi.symmetric_rho_min(mu)), float(_gi.symmetric_rho_max(mu))  # eq. (36)
     else:
         rho_min, rho_max = joint_space_limits(spec, q)
-    p_min, p_max = largest_cube(rho_min, rho_max)
+    p_min, p_max = (float(v) for v in _gs.largest_cube(rho_min, rho_max))  # Proposition 2
     return rho_min, rho_max, p_min, p_max, None
 
 

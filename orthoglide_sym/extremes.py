@@ -93,7 +93,7 @@ class Box:
                     feasible &= rho.sum(axis=-1) <= self.rho_sum_max * (1 + 1e-12)
             else:
                 p = x
-                radicand = 1.0 - (np.sum(p**2, axis=-1, keepdims=True) - p**2)
+                radicand = np.stack(np.broadcast_arrays(*_gk.inverse_kinematics_radicands(*np.moveaxis(p, -1, 0), 1.0)), axis=-1)
                 feasible = np.all(radicand > 0, axis=-1)
                 rho = np.stack(_gk.inverse_kinematics(*np.moveaxis(p, -1, 0), 1.0, 1, 1, 1), axis=-1)
             jinv = _gj.inverse_jacobian(*np.moveaxis(p, -1, 0), *np.moveaxis(rho, -1, 0))

@@ -20,12 +20,12 @@ from numpy.typing import NDArray
 from .errors import InputError
 from .extremes import Box, extreme
 from .generated import critical_points as _cp
+from .generated import global_indices as _gi
 from .validate import length, real
 
 __all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "RHO_MIN_FLOOR"]
 
 Array = NDArray[np.float64]
-SQRT_3_2 = float(np.sqrt(1.5))
 RHO_MIN_FLOOR = 1e-6
 """Smallest rho_min / L: below it mu_min ~ sqrt(rho_min) and mu_max ~ 0.707 / rho_min (the serial
 degeneracy at rho = 0) are no longer resolved to 1e-6 by the search."""
@@ -101,7 +101,7 @@ def is_singular(box: Box) -> bool:
     search also covers the box cut by a software constraint.
     """
     if box.rho_sum_max is None:
-        return box.hi >= SQRT_3_2
+        return bool(box.hi >= _gi.RHO_MAX_REGULAR)
     return extreme(box, "assembly_margin", "min").value <= 0
 
 
@@ -130,7 +130,7 @@ def _unit_limit_arrays(rho_min: Any, rho_max: Any) -> tuple[Array, Array]:
         raise InputError("rho_min and rho_max must be numbers or arrays of numbers of broadcastable shapes") from None
     for name, values, ok, expected in (
         ("rho_min", lo, (lo >= RHO_MIN_FLOOR) & (lo <= 1), f"in [{RHO_MIN_FLOOR:g}, 1]"),
-        ("rho_max", hi, (hi >= 1) & (hi <= SQRT_3_2), "in [1, sqrt(3/2)]"),
+        ("rho_max", hi, (hi >= 1) & (hi <= _gi.RHO_MAX_REGULAR), "in [1, sqrt(3/2)]"),
     ):
         if not np.all(np.isfinite(values)):
             raise InputError(f"{name} must be finite numbers")

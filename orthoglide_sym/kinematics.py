@@ -44,7 +44,7 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     outside = np.any(far, axis=-1)
     if not np.any(outside):
         unit = p / L  # eq. (3) is homogeneous: solved at L = 1 and scaled, so no power of L can underflow or overflow
-        radicand = 1.0 - (np.sum(unit**2, axis=-1, keepdims=True) - unit**2)
+        radicand = np.stack(np.broadcast_arrays(*_gen.inverse_kinematics_radicands(*np.moveaxis(unit, -1, 0), 1.0)), axis=-1)
         outside = np.any(radicand < -SINGULAR_TOLERANCE, axis=-1)
     if np.any(outside):
         raise OutsideWorkspaceError(f"p = {_first(outside, p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics")

@@ -9,7 +9,7 @@ from typing import Any
 
 from ..generated import global_indices as _gi
 from .balls import bounds, decimal, load_flint
-from .formulas import q_largest, q_minus_bound, q_plus_bound, r_largest, r_minus_bound, s_largest, strategy1_excess
+from .formulas import q_largest, q_minus_bound, q_plus_bound, r_antisymmetric, r_largest, r_minus_bound, s_largest, strategy1_excess
 
 PREC = 256  # bits for the constants (77 digits)
 NEWTON_RADIUS = "1e-6"  # uniqueness is proved in [c - 1e-6, c + 1e-6] around the stored value c
@@ -83,8 +83,7 @@ def enclose_constants() -> dict[str, Enclosure]:
         # the largest singular value at R- is the symmetric-block one: |1 + t| < it at rho_SR, rho_RQ
         for root in ("rho_SR", "rho_RQ"):
             r = balls[root]
-            a = (r - (2 - r * r).sqrt()) / 2
-            if not abs(1 + a / (1 - a * a).sqrt()) < r_largest(r):
+            if not r_antisymmetric(r) < r_largest(r):
                 raise ArithmeticError(f"|1 + t| is not below the symmetric-block singular value at {root}")
         out = {}
         for name in _gi.CONSTANTS:

@@ -4,11 +4,47 @@ from __future__ import annotations
 
 from typing import Any
 
-from .balls import load_flint
+from .balls import constant_term, load_flint, square
 
 
 def _sqrt(x: Any) -> Any:
     return x.sqrt()
+
+
+def qaxis_p_of_chi(c: Any) -> Any:
+    """Q-axis coordinate of the point with parameter chi, p = -chi/sqrt(1 + 2chi^2) (Section 3.2)."""
+    return -c / _sqrt(1 + 2 * square(c))
+
+
+def q_coordinate(r: Any) -> Any:
+    """Cartesian coordinate a of the Q point (a, a, a) at joint value r, eq. (17): (r - sqrt(3 - 2r^2))/3."""
+    return (r - _sqrt(3 - 2 * square(r))) / 3
+
+
+def r_antisymmetric(r: Any) -> Any:
+    """|1 + t|, the singular value of J^-1 on e1 - e2 at R- = (a, a, 0), a = (r - sqrt(2 - r^2))/2, t = a/sqrt(1 - a^2) (eq. 22)."""
+    a = (r - _sqrt(2 - r * r)) / 2
+    return abs(1 + a / _sqrt(1 - a * a))
+
+
+def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
+    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None on a serial singularity.
+
+    Rows of J^-1 are (p - rho_i e_i)/(p_i - rho_i) (eq. 1): 1 on the diagonal, -p_j/w_i off it, so
+    M_ii = 1/w_i^2 and M_ij = -p_i/w_j - p_j/w_i + p_k^2/(w_i w_j).
+    """
+    sq = [square(v) for v in p]
+    w2 = [1 - sq[1] - sq[2], 1 - sq[0] - sq[2], 1 - sq[0] - sq[1]]
+    if not all(constant_term(v) > 0 for v in w2):
+        return None
+    w = [v.sqrt() for v in w2]
+    m = [[None] * 3 for _ in range(3)]
+    for i in range(3):
+        m[i][i] = 1 / w2[i]
+        for j in range(i + 1, 3):
+            k = 3 - i - j
+            m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[k] / (w[i] * w[j])
+    return m
 
 
 def r_minus_bound(m: Any) -> Any:

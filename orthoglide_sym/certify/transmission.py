@@ -10,9 +10,9 @@ from typing import Any
 
 from ..errors import InputError
 from ..validate import callback, exact, integer, one_of
-from .balls import ball, constant_term, load_flint, square
+from .balls import ball, load_flint
 from .constants import enclose_constants
-from .formulas import q_minus_bound, q_plus_bound, r_minus_bound
+from .formulas import gram, q_coordinate, q_minus_bound, q_plus_bound, qaxis_p_of_chi, r_minus_bound
 
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
 KINDS = ("prop1", "corollary")
@@ -21,11 +21,6 @@ MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 chang
 MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
 MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
-
-
-def _p_of_chi(c: Any) -> Any:
-    """Q-axis coordinate of the point with parameter chi, p = -chi/sqrt(1 + 2chi^2) (Section 3.2)."""
-    return -c / (1 + 2 * square(c)).sqrt()
 
 
 def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
@@ -38,29 +33,9 @@ def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
     """
     if kind == "prop1":
         chi2 = (1 / m - 1) / 2 if branch == "upper" else 1 - m
-        return _p_of_chi(chi2), _p_of_chi((m - 1) / 2)
+        return qaxis_p_of_chi(chi2), qaxis_p_of_chi((m - 1) / 2)
     rho_min = {"Q-": q_minus_bound, "R-": r_minus_bound}[branch](m) if branch != "max" else q_minus_bound(m).max(r_minus_bound(m))
-    return (rho_min - (3 - 2 * square(rho_min)).sqrt()) / 3, q_plus_bound(m) - 1
-
-
-def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
-    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None on a serial singularity.
-
-    Rows of J^-1 are (p - rho_i e_i)/(p_i - rho_i) (eq. 1): 1 on the diagonal, -p_j/w_i off it, so
-    M_ii = 1/w_i^2 and M_ij = -p_i/w_j - p_j/w_i + p_k^2/(w_i w_j).
-    """
-    sq = [square(v) for v in p]
-    w2 = [1 - sq[1] - sq[2], 1 - sq[0] - sq[2], 1 - sq[0] - sq[1]]
-    if not all(constant_term(v) > 0 for v in w2):
-        return None
-    w = [v.sqrt() for v in w2]
-    m = [[None] * 3 for _ in range(3)]
-    for i in range(3):
-        m[i][i] = 1 / w2[i]
-        for j in range(i + 1, 3):
-            k = 3 - i - j
-            m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[k] / (w[i] * w[j])
-    return m
+    return q_coordinate(rho_min), q_plus_bound(m) - 1
 
 
 def _minors(b: list[list[Any]]) -> tuple[Any, Any, Any]:

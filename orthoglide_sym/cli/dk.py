@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from .. import jacobian, kinematics
+from ..generated import kinematics as _gk
 from ..validate import positive
 from .support import emit, fmt, number, sign
 
@@ -16,7 +17,7 @@ def run(args: argparse.Namespace) -> None:
     L = positive("--L", args.L)
     rho = np.array(args.rho)
     p = kinematics.direct_kinematics(rho, L, args.mode)
-    det = float(np.linalg.det(jacobian.inverse_jacobian(p, L))) if np.dot(p, p) < L**2 else None
+    det = float(np.linalg.det(jacobian.inverse_jacobian(p, L))) if _gk.sphere_margin(*p, L) > 0 else None
     data = {"rho": rho.tolist(), "p": p.tolist(), "L": L, "mode": args.mode, "det_inverse_jacobian": det}
     text = f"p = {fmt(p)}  (L = {L:g}, assembly mode m = {args.mode:+d})"
     if det is not None:

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from .. import kinematics
+from ..generated import kinematics as _gk
 from ..validate import positive
 from .support import emit, fmt, number, sign
 
@@ -17,7 +18,7 @@ def run(args: argparse.Namespace) -> None:
     p = np.array(args.point)
     rho = kinematics.inverse_kinematics(p, L, tuple(args.branch))
     within_limits = bool(np.all((rho > 0) & (rho <= 2 * L)))
-    inside_sphere = bool(np.dot(p, p) < L**2)
+    inside_sphere = bool(_gk.sphere_margin(*p, L) > 0)
     data = {"p": p.tolist(), "rho": rho.tolist(), "L": L, "branch": list(args.branch), "joint_limits_2": within_limits, "inside_sphere": inside_sphere}
     text = (
         f"rho = {fmt(rho)}  (L = {L:g}, branch s = {tuple(args.branch)})\n"

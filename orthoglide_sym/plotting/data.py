@@ -24,7 +24,7 @@ from ..indices import point_formula_indices
 from ..qaxis import qaxis_limits
 
 Array = NDArray[np.float64]
-SQRT_3_2 = float(np.sqrt(1.5))
+SQRT_3_2 = _gi.RHO_MAX_REGULAR  # the flat singularity P2 on the Q-axis: W_rho is regular below it
 # the paper's figures, in its order, with the captions of the report
 CAPTIONS = {
     "fig3": "Fig. 3: the singularity-free workspace W0, two plane sections",
@@ -47,7 +47,7 @@ EXACT_TOLERANCE = 1e-6  # point formula vs exact search: 'off' beyond this (clai
 def in_singularity_free_workspace(p: Array) -> NDArray[np.bool_]:
     """Is each point p (..., 3) of the unit manipulator in W0: inside the sphere S_L and on the isotropic
     side (m = -1) of the flat singularity (Section 3.1)? The joint values are those of branch (+,+,+), eq. (3)."""
-    inside = np.sum(p**2, axis=-1) < 1.0
+    inside = _gk.sphere_margin(*np.moveaxis(p, -1, 0), 1.0) > 0
     q = np.where(inside[..., None], p, 0.0)
     rho = _gk.inverse_kinematics(*np.moveaxis(q, -1, 0), 1.0, 1, 1, 1)
     numerator = _gj.parallel_singularity_numerator(*np.moveaxis(q, -1, 0), *rho)  # eq. (6): sign is the mode m
@@ -70,12 +70,18 @@ class WorkspaceSlice:
     points: dict[str, tuple[float, float]]
 
 
+def _unit(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    a, b, c = np.asarray(v) / np.linalg.norm(v)
+    return float(a), float(b), float(c)
+
+
 def fig3_slices(n: int = 201) -> list[WorkspaceSlice]:
     """Fig. 3 as two plane sections of W0 through the Q-axis: with the z-axis (x = y), and with (1, -1, 0)."""
     s = np.linspace(-1.0, 1.0, n)
-    planes = [("plane x = y (the Q-axis and z)", (2**-0.5, 2**-0.5, 0.0), (0.0, 0.0, 1.0)),
-              ("plane of the Q-axis and (1, -1, 0)", (3**-0.5,) * 3, (2**-0.5, -(2**-0.5), 0.0))]
-    table1 = {"P1": -(3**-0.5), "O": 0.0, "P2": 6**-0.5}  # Q-axis coordinate p of p = (p, p, p)
+    planes = [("plane x = y (the Q-axis and z)", _unit((1.0, 1.0, 0.0)), (0.0, 0.0, 1.0)),
+              ("plane of the Q-axis and (1, -1, 0)", _unit((1.0, 1.0, 1.0)), _unit((1.0, -1.0, 0.0)))]
+    flat, parallel = _gj.QAXIS_SINGULAR_CHI  # Table 1's P2 and P1; O is the isotropic point chi = 0
+    table1 = {name: float(_gj.qaxis_p_from_chi(c, 1.0)) for name, c in (("P1", parallel), ("O", 0.0), ("P2", flat))}  # p of (p, p, p)
     slices = []
     for name, u, v in planes:
         a, b = np.meshgrid(s, s)
