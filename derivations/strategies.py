@@ -228,6 +228,7 @@ def _threshold_claim() -> Claim:
         threshold,
         holds=check.equal,
         method=check.method,
+        corrected=f"mu <= {text(threshold)} ~ {float(threshold):.6f}",
         evidence=(
             f"strategy 1's rho_max (the cube's upper joint end {text(recipe(1)['rho_max'])}, eq. (39)) equated to "
             f"{text(gi.regular_rho_max())}, the limit of a singularity-free W_rho (claim sec5.2-singular-free), and solved for mu; "
@@ -344,6 +345,12 @@ def _table3_claim() -> Claim:
         derived,
         holds=check.equal and all(thresholds.values()),
         method=check.method,
+        corrected=(
+            f"rows from the geometry: {text(derived)}"
+            if not check.equal
+            else f"remarks: strategy 1 singular for mu <= {float(threshold_values[1]):.6f}, "
+            f"strategy 2 out of specification for mu < {float(threshold_values[2]):.6f}"
+        ),
         evidence=(
             "rows (rho_min, rho_max, p_min, p_max) for strategies 1-3; printed rows with Q+, Q- of step (i) substituted "
             "(the Q-axis technique, the derived (16), for #1, #2; the limits over W_rho of (36) for #3) vs the geometry of "

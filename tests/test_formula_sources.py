@@ -1,0 +1,122 @@
+"""The runtime computes no formula of the paper itself: every one is generated from derivations/.
+
+The scan parses every module of orthoglide_sym (generated/ is not part of it) and flags
+  * a call of sqrt or cbrt (a function, np.sqrt, math.sqrt, mpmath.sqrt, or an arb ball's .sqrt()),
+    or of hypot, power, float_power;
+  * a power `x ** k` with a numeric exponent k, unless both x and k are numeric literals with k an
+    integer (10 ** 12, 2.0 ** -40 are scalings, not formulas; 2 ** -0.5 is a square root).
+Those are the shapes of the paper's formulas: radicals of the coordinates (eqs. 3, 17, 39, ...) and
+powers of them. A flagged site passes only when its function is in ALLOWED with the reason it is a
+numeric method rather than a formula of the paper; an entry no longer needed fails too.
+What the scan does not see: a formula with no radical and no power (a rational expression, or a
+square written x * x or through a helper), and a formula hidden in a string.
+"""
+
+import ast
+from pathlib import Path
+
+RUNTIME = Path(__file__).resolve().parent.parent / "orthoglide_sym"
+CALLS = {"sqrt", "cbrt", "hypot", "power", "float_power"}
+
+# certify/formulas.py holds the hand-typed formulas the arb proofs evaluate (eqs. 17, 22, 26, 36 on balls,
+# J^-1 J^-T at a point); they are to be printed by the arb backend of derivations/codegen.py, whose
+# output the scan covers as part of generated/. Until then that one file is outside the scan.
+EXCLUDED = {"certify/formulas.py"}
+
+ALLOWED = {
+    ("extremes.py", "_golden"): "golden-section search: the golden ratio (sqrt(5) - 1)/2",
+    ("workspace.py", "factors_from_pose"): "det(J^-1 J^-T) = det(J^-1)^2 and det(adj M) = det(M)^2, the inputs of the generated transmission kernels",
+    ("workspace.py", "_directions"): "the quadrature's unit directions: sin of the polar angle from its cosine",
+    ("workspace.py", "_ray_volumes"): "volume of the ball of radius r as a fraction of the unit ball, r^3",
+    ("workspace.py", "volume"): "the quadrature grid: n x 2n directions for the requested number of samples",
+}
+
+
+def _number(node: ast.expr) -> bool:
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        node = node.operand
+    return isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool)
+
+
+def _integer(node: ast.expr) -> bool:
+    if isinstance(node, ast.UnaryOp):
+        node = node.operand
+    return isinstance(node, ast.Constant) and isinstance(node.value, int)
+
+
+def flagged(node: ast.AST) -> bool:
+    """Is this node a radical or a power as described in the module docstring?"""
+    if isinstance(node, ast.Call):
+        f = node.func
+        name = f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(f, ast.Name) else None
+        return name in CALLS
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow) and _number(node.right):
+        return not (_number(node.left) and _integer(node.right))
+    return False
+
+
+def sites(source: str) -> list[tuple[str, int, str]]:
+    """(enclosing function, line, code) of every flagged node of a module's source."""
+    found = []
+
+    def visit(node: ast.AST, function: str) -> None:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            function = node.name if not function else function
+        if flagged(node):
+            found.append((function, node.lineno, ast.unparse(node)))
+        for child in ast.iter_child_nodes(node):
+            visit(child, function)
+
+    visit(ast.parse(source), "")
+    return found
+
+
+def runtime_sites() -> dict[tuple[str, str], list[tuple[int, str]]]:
+    out: dict[tuple[str, str], list[tuple[int, str]]] = {}
+    for path in sorted(RUNTIME.rglob("*.py")):
+        name = path.relative_to(RUNTIME).as_posix()
+        if name in EXCLUDED:
+            continue
+        for function, line, code in sites(path.read_text(encoding="utf-8")):
+            out.setdefault((name, function), []).append((line, code))
+    return out
+
+
+def test_runtime_modules_compute_no_formula_of_the_paper():
+    found = runtime_sites()
+    unexplained = {k: v for k, v in found.items() if k not in ALLOWED}
+    assert not unexplained, "formulas outside generated/ (generate them from derivations/): " + "; ".join(
+        f"orthoglide_sym/{path}:{line} in {function or 'module'}: {code}" for (path, function), v in unexplained.items() for line, code in v
+    )
+
+
+def test_every_allowed_numeric_helper_is_still_needed():
+    assert set(ALLOWED) <= set(runtime_sites()), set(ALLOWED) - set(runtime_sites())
+
+
+def test_the_excluded_file_exists():
+    assert all((RUNTIME / name).is_file() for name in EXCLUDED)
+
+
+def test_the_scan_flags_the_shapes_of_the_paper_formulas():
+    source = (
+        "import numpy as np\n"
+        "def rho_min(p_min, p_max):\n"
+        "    return p_min + np.sqrt(1.0 - 2.0 * max(p_min**2, p_max**2))\n"
+        "def threshold():\n"
+        "    return sqrt(1.5)\n"
+        "def ball(r):\n"
+        "    return (3 - 2 * r * r).sqrt()\n"
+        "def unit():\n"
+        "    return 2 ** -0.5\n"
+        "def scaled(x):\n"
+        "    return x * 10 ** 12 + 2.0 ** -40\n"
+    )
+    assert [(f, code) for f, _, code in sites(source)] == [
+        ("rho_min", "np.sqrt(1.0 - 2.0 * max(p_min ** 2, p_max ** 2))"),
+        ("rho_min", "p_min ** 2"),
+        ("rho_min", "p_max ** 2"),
+        ("threshold", "sqrt(1.5)"),
+        ("ball", "(3 - 2 * r * r).sqrt()"),
+        ("unit", "2 ** (-0.5)"),
+    ]
