@@ -1,10 +1,13 @@
 """Section 5.2: global transmission indices over the joint-bounded workspace W_rho (eqs. 27-36, mu*).
 
-The closed forms come from the critical points of `critical_points`; statements that the
-paper proves by "detailed investigation" (which point is critical where) are checked here
-at 30 digits by a one-dimensional search along the symmetric edges and face diagonals of
-the joint box (numpy, lambdified from the derivations), and in the test suite by brute force over the whole of W_rho.
-L = 1 throughout; mu is the symmetric bound [mu, 1/mu] of (35).
+The closed forms come from the critical points of `critical_points`, whose singular values are
+ordered there on each side (`singular_values_on`): (31)-(34) take 1/largest and 1/smallest of
+them, the pairings of (28a), (30a) equate them. The symmetric limits (36) are derived from every
+singular value of every critical point (each gives a necessary limit; the binding ones are found
+on a grid of mu), and what the paper proves by "detailed investigation" (which point is critical
+where, and that the binding points suffice) is checked by searches over the whole joint box
+(`ranges`, lambdified from the derivations) and in the test suite by brute force. L = 1
+throughout; mu is the symmetric bound [mu, 1/mu] of (35).
 """
 
 from __future__ import annotations

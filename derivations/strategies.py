@@ -160,17 +160,24 @@ def _eq38() -> Claim:
     rho_of_chi = gi.rho_q_of_chi()
     chi1, _ = gi.symmetric_chi_range()
     _, chi2 = (e.subs({printed.lam_min: mu, printed.lam_max: 1 / mu}) for e in dexterity.transmission_chi_range())
+    # rho(chi) decreases (eq7-monotone), so rho(Q-) = rho(min of the ends of chi2) is the larger of rho at the two ends:
+    # each printed candidate of the max is compared with rho at one end of the derived chi2, in the order that matches
+    ends = [rho_of_chi.subs(chi, e) for e in chi2.args]
+    domain = {mu: (sp.Rational(1, 10), sp.Rational(95, 100))}
+    pair = printed.EQ38["Q-"]
+    if check_equal(pair[0], ends[0], domain).equal is False:
+        ends.reverse()
     return compare(
         "eq38",
         SECTION_CUBE,
         "Joint values of the cube's vertices Q+, Q- for the bounds [mu, 1/mu]",
-        sp.Matrix([printed.EQ38["Q+"], sp.Max(*printed.EQ38["Q-"])]),
-        sp.Matrix([rho_of_chi.subs(chi, chi1), sp.Max(*(rho_of_chi.subs(chi, e) for e in chi2.args))]),
+        sp.Matrix([printed.EQ38["Q+"], *pair]),
+        sp.Matrix([rho_of_chi.subs(chi, chi1), *ends]),
         derivation=(
             f"the derived (16) at lambda_min = mu, lambda_max = 1/mu: chi1 = {text(chi1)} on 0 < mu < 1, chi2 = {text(chi2)}; "
-            "rho(Q+) = rho(chi1), rho(Q-) = rho(chi2) = the larger of rho at the two ends, rho(chi) decreasing (eq7-monotone)"
+            "rho(Q+) = rho(chi1), rho(Q-) = rho(chi2) = the larger of rho at the two ends of chi2, rho(chi) decreasing (eq7-monotone)"
         ),
-        domain={mu: (sp.Rational(1, 10), sp.Rational(95, 100))},
+        domain=domain,
     )
 
 
