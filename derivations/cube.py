@@ -19,7 +19,8 @@ from functools import cache
 
 import sympy as sp
 
-from . import kinematics
+from . import jacobian, kinematics
+from .claims import text
 from .model import L, px, py, pz
 
 p_lo, p_hi = sp.symbols("p_min p_max", real=True)
@@ -37,6 +38,15 @@ def monotonicity() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """(d rho_x/d p_x, p_y d rho_x/d p_y, p_z d rho_x/d p_z): 1, and two non-positive terms (each -p^2 over a root)."""
     rho = joint_x()
     return tuple(sp.simplify(e) for e in (sp.diff(rho, px), py * sp.diff(rho, py), pz * sp.diff(rho, pz)))
+
+
+@cache
+def monotone() -> bool:
+    """Is rho_x increasing in p_x and non-increasing in |p_y|, |p_z| inside the cylinders (radicand w > 0)?"""
+    d_x, d_y, d_z = monotonicity()
+    w = sp.Symbol("w", positive=True)
+    radical = next(a for a in joint_x().atoms(sp.Pow) if a.exp == sp.Rational(1, 2))
+    return d_x == 1 and all(bool(e.subs(radical, w).is_nonpositive) for e in (d_y, d_z))
 
 
 @cache
@@ -69,3 +79,22 @@ def largest_cube() -> tuple[sp.Expr, sp.Expr]:
     at_vertex = next(e for e in roots if sp.simplify(e.subs(r_lo, 1)) == 0)
     at_edge, = sp.solve(sp.Eq(edge.subs(p_hi, p_max), r_lo), p_lo)
     return sp.Max(sp.simplify(at_vertex), sp.simplify(at_edge)), p_max
+
+
+@cache
+def largest_cube_conditions() -> tuple[bool, str]:
+    """What `largest_cube` rests on, checked: each branch of the lower end increases with p_min (p_min in (-1/sqrt(3), 0)),
+    and the edge p_max - p_min grows with p_max while p_max < 1/sqrt(6), which holds for every regular joint box."""
+    vertex, edge = lower_end_branches()
+    slopes = [sp.simplify(sp.diff(e, p_lo)) for e in (vertex, edge)]
+    negative = sp.Interval.open(-1 / sp.sqrt(3), 0)
+    increasing = all(negative.is_subset(sp.solve_univariate_inequality(d > 0, p_lo, relational=False)) for d in slopes)
+    at_edge, = sp.solve(sp.Eq(edge, r_lo), p_lo)
+    growth = sp.simplify(sp.diff(p_hi - at_edge, p_hi))
+    grows = sp.Interval.Ropen(0, 1 / sp.sqrt(6)).is_subset(sp.solve_univariate_inequality(growth > 0, p_hi, relational=False))
+    top = jacobian.qaxis_regular_rho_max()  # the largest rho_max of a regular joint box
+    room = bool(top - 1 < 1 / sp.sqrt(6))
+    return increasing and grows and room, (
+        f"d(lower end)/dp_min on the two branches = {text(slopes)} > 0 on (-1/sqrt(3), 0): {increasing}; "
+        f"d(edge)/dp_max = {text(growth)} > 0 on [0, 1/sqrt(6)): {grows}; rho_max - 1 <= {text(top)} - 1 < 1/sqrt(6): {room}"
+    )

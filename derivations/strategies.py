@@ -210,10 +210,11 @@ def _eq39() -> Claim:
         "The cube with vertices Q+, Q- maps into rho in [rho(Q-), p(Q+) + 1], and p(Q+) + 1 > rho(Q+)",
         printed.EQ39,
         f"joint range [{text(cube.joint_range()[0])}, {text(cube.joint_range()[1])}] at p_min = p(Q-), p_max = p(Q+)",
-        holds=vertex_binds and same.equal and above and agrees,
+        holds=cube.monotone() and vertex_binds and same.equal and above and agrees,
         method="symbolic",
         evidence=(
-            f"rho_x = {text(cube.joint_x())} with d/dp_x, p_y d/dp_y, p_z d/dp_z = {text(cube.monotonicity())}: smallest at "
+            f"rho_x = {text(cube.joint_x())} with d/dp_x, p_y d/dp_y, p_z d/dp_z = {text(cube.monotonicity())} (monotone: "
+            f"{cube.monotone()}): smallest at "
             "p_x = p_min with |p_y| = |p_z| = max(|p_min|, p_max), largest at p_x = p_max, p_y = p_z = 0 (the face point S+). "
             "The printed lower end (the vertex Q-) needs |p(Q-)| >= p(Q+), i.e. chi2 + chi1 >= 0: "
             + "; ".join(f"{text(m)} on mu in {text(i)} (no zero inside, positive: {ok})" for i, m, ok in margins)
@@ -344,13 +345,14 @@ def _table3_claim() -> Claim:
     threshold_values = {1: sp.N(gi.strategy1_threshold(), 20), 2: gi.digits(gi.constants()["mu_star"][0], 20)}
     thresholds = {k: rounds_to(threshold_values[k], printed.TABLE3_THRESHOLDS[k]) for k in (1, 2)}
     half = {k: [float(sp.N(e.subs(mu, printed.SEC6_MU))) for e in derived.row(k - 1)] for k in STRATEGIES}
+    geometry, conditions = cube.largest_cube_conditions()
     return verdict_from(
         "table3",
         SECTION_CUBE,
         "Table 3: joint limits and cube of the three strategies, from the vertices Q+, Q- of step (i)",
         paper,
         derived,
-        holds=check.equal and all(thresholds.values()),
+        holds=check.equal and all(thresholds.values()) and geometry and cube.monotone(),
         method=check.method,
         corrected=(
             f"rows from the geometry: {text(derived)}"
@@ -363,7 +365,7 @@ def _table3_claim() -> Claim:
             "(the Q-axis technique, the derived (16), for #1, #2; the limits over W_rho of (36) for #3) vs the geometry of "
             "derivations/cube.py: #1 keeps the cube with vertices Q+, Q- (its p columns are step (ii)) and its joint limits are "
             "the range that cube spans; #2 and #3 keep the joint limits of step (i) (their rho columns) and their cube is the "
-            f"largest inside them, p_min = {text(cube.largest_cube()[0])}, p_max = {text(cube.largest_cube()[1])}; "
+            f"largest inside them, p_min = {text(cube.largest_cube()[0])}, p_max = {text(cube.largest_cube()[1])} ({conditions}); "
             f"{check.evidence}. Remarks: strategy 1's threshold {float(threshold_values[1]):.6f} rounds to "
             f"{printed.TABLE3_THRESHOLDS[1]} ({thresholds[1]}; claim sec5.3-threshold), strategy 2's mu* = "
             f"{float(threshold_values[2]):.6f} rounds to {printed.TABLE3_THRESHOLDS[2]} ({thresholds[2]}; claim "
