@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from .errors import InputError
-from .validate import in_interval
+from .validate import in_interval, label
 
 __all__ = ["Criterion", "criterion", "NAMES"]
 
@@ -44,6 +44,16 @@ class Criterion:
             return (float(self.high),)  # type: ignore[arg-type]
         return (float(self.low), float(self.high))  # type: ignore[arg-type]
 
+    def to_dict(self) -> dict[str, float]:
+        """The bounds by the names of `criterion`: mu_min and mu_max, manipulability, or condition."""
+        if self.index == "transmission":
+            return {"mu_min": float(self.low), "mu_max": float(self.high)}  # type: ignore[arg-type]
+        return {self.index: self.bounds[0]}
+
+    def holds(self, low: float, high: float, tolerance: float = 0.0) -> bool:
+        """Does an index range [low, high] meet the specification (up to a relative tolerance)?"""
+        return (self.low is None or low >= self.low * (1 - tolerance)) and (self.high is None or high <= self.high * (1 + tolerance))
+
     def describe(self) -> str:
         if self.index == "transmission":
             return f"transmission factors in [{self.low:g}, {self.high:g}]"
@@ -69,18 +79,17 @@ def criterion(
     }
     kinds = ({"mu", "transmission"} & given.keys(), {"mu_min", "mu_max"} & given.keys(), {"manipulability"} & given.keys(), {"condition"} & given.keys())
     if sum(bool(k) for k in kinds) != 1 or given.keys() >= {"mu", "transmission"}:
-        raise InputError(
-            "give exactly one criterion: mu (or transmission), mu_min with mu_max, manipulability, or condition" + f" (got {', '.join(given) or 'none'})"
-        )
+        one = "{} (or {}), {} with {}, {}, or {}".format(*map(label, ("mu", "transmission", "mu_min", "mu_max", "manipulability", "condition")))
+        raise InputError(f"give exactly one criterion: {one} (got {', '.join(map(label, given)) or 'none'})")
     for name in ("mu", "transmission"):
         if name in given:
             m = in_interval(name, given[name], 0.0, 1.0)
-            return Criterion("transmission", m, 1.0 / m, name)
+            return Criterion("transmission", m, 1.0 / m, label(name))
     if "manipulability" in given:
-        return Criterion("manipulability", low=in_interval("manipulability", given["manipulability"], 0.0, 1.0), names="manipulability")
+        return Criterion("manipulability", low=in_interval("manipulability", given["manipulability"], 0.0, 1.0), names=label("manipulability"))
     if "condition" in given:
-        return Criterion("condition", high=in_interval("condition", given["condition"], 1.0, np.inf), names="condition")
+        return Criterion("condition", high=in_interval("condition", given["condition"], 1.0, np.inf), names=label("condition"))
     if given.keys() != {"mu_min", "mu_max"}:
-        raise InputError(f"mu_min and mu_max must be given together (got {', '.join(given)})")
+        raise InputError(f"{label('mu_min')} and {label('mu_max')} must be given together (got {', '.join(map(label, given))})")
     low, high = in_interval("mu_min", given["mu_min"], 0.0, 1.0), in_interval("mu_max", given["mu_max"], 1.0, np.inf)
-    return Criterion("transmission", low, high, "mu_min and mu_max")
+    return Criterion("transmission", low, high, f"{label('mu_min')} and {label('mu_max')}")

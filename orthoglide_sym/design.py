@@ -5,12 +5,13 @@ vertices Q+, Q-, and each strategy turns them into joint limits and a cube; stag
 scales everything by L = C / (p_max - p_min), the cube edge over the normalised edge (the
 paper writes c/delta_rho, which does not reproduce its own Table 4: claim sec6-scaling).
 The transmission ranges reported are searched over the actual workspaces (`extremes`),
-never taken from the closed forms.
+never taken from the closed forms. `sweep` designs many cubes or specifications at once, every
+search of all of them batched together.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,14 +20,15 @@ import numpy as np
 from . import criteria
 from .criteria import Criterion
 from .errors import InfeasibleDesignError
-from .extremes import Box, extreme
+from .extremes import Box, search
 from .generated import critical_points as _cp
 from .generated import global_indices as _gi
 from .indices import is_singular
-from .qaxis import limits_for
-from .validate import MAX_LENGTH, integer, length
+from .qaxis import QAxisLimits, limits_for
+from .sweeps import Scalar, Sweep, broadcast
+from .validate import MAX_LENGTH, integer, label, length
 
-__all__ = ["design", "criterion", "Design", "StrategyDesign", "Criterion", "STRATEGIES"]
+__all__ = ["design", "sweep", "criterion", "Design", "StrategyDesign", "Criterion", "Sweep", "STRATEGIES"]
 
 STRATEGIES = (1, 2, 3)
 BISECTION_STEPS = 40
@@ -35,14 +37,16 @@ SPEC_TOLERANCE = 1e-9
 
 def meets(spec: Criterion, box: Box) -> bool:
     """Does the whole box (W_rho or W_p) meet the specification?"""
-    if box.coordinates == "joint" and is_singular(box):
-        return False
-    ok = True
-    if spec.low is not None:
-        ok &= extreme(box, spec.index, "min").value >= spec.low * (1 - SPEC_TOLERANCE)
-    if ok and spec.high is not None:
-        ok &= extreme(box, spec.index, "max").value <= spec.high * (1 + SPEC_TOLERANCE)
-    return bool(ok)
+    return meets_all([(spec, box)])[0]
+
+
+def meets_all(pairs: Sequence[tuple[Criterion, Box]]) -> list[bool]:
+    """`meets` for many (specification, box) pairs, searched together."""
+    ranges = search([(box, spec.index) for spec, box in pairs])
+    return [
+        not (box.coordinates == "joint" and is_singular(box)) and spec.holds(low.value, high.value, SPEC_TOLERANCE)
+        for (spec, box), (low, high) in zip(pairs, ranges)
+    ]
 
 
 def criterion(**given: Any) -> Criterion:
@@ -80,9 +84,16 @@ def largest_cube(rho_min: float, rho_max: float) -> tuple[float, float]:
 
 def bisect_monotone(ok: Callable[[float], bool], bad: float, good: float) -> float:
     """The point of [bad, good] closest to `bad` where ok holds, assuming ok is monotone along the segment."""
+    return bisect_all(lambda mids: [ok(mids[0])], [bad], [good])[0]
+
+
+def bisect_all(ok: Callable[[list[float]], list[bool]], bad: list[float], good: list[float]) -> list[float]:
+    """`bisect_monotone` of many segments at once: ok(mids) tells, for one point of each segment, whether it holds."""
     for _ in range(BISECTION_STEPS):
-        mid = (bad + good) / 2
-        bad, good = (bad, mid) if ok(mid) else (mid, good)
+        mids = [(b + g) / 2 for b, g in zip(bad, good)]
+        holds = ok(mids)
+        bad = [b if h else m for b, m, h in zip(bad, mids, holds)]
+        good = [m if h else g for g, m, h in zip(good, mids, holds)]
     return good
 
 
@@ -93,15 +104,25 @@ def joint_space_limits(spec: Criterion, q: Any) -> tuple[float, float]:
     meets it; if even rho_min -> 1 does not, rho_max is lowered likewise. For the symmetric transmission
     bounds this reproduces eq. (36), checked in the tests.
     """
-    lo, hi = q.rho_min, q.rho_max
-    if meets(spec, Box(lo, hi)):
-        return lo, hi
-    if not meets(spec, Box(1.0 - 1e-9, hi)):
-        hi = bisect_monotone(lambda h: meets(spec, Box(1.0 - 1e-9, h)), hi, 1.0 + 1e-9)
-    lo = bisect_monotone(lambda r: meets(spec, Box(r, hi)), lo, 1.0 - 1e-9)
-    if not meets(spec, Box(lo, hi)):
-        raise InfeasibleDesignError(f"{spec.names or spec.index}: no joint limits found whose whole workspace meets {spec.describe()}")
-    return lo, hi
+    return joint_space_limits_all([spec], [q])[0]
+
+
+def joint_space_limits_all(specs: Sequence[Criterion], qs: Sequence[QAxisLimits]) -> list[tuple[float, float]]:
+    """`joint_space_limits` of many specifications, each bisection step searched for all of them together."""
+    top = 1.0 - 1e-9
+    lo, hi = [q.rho_min for q in qs], [q.rho_max for q in qs]
+    todo = [i for i, ok in enumerate(meets_all([(s, Box(a, b)) for s, a, b in zip(specs, lo, hi)])) if not ok]
+    lower = [i for i, ok in zip(todo, meets_all([(specs[i], Box(top, hi[i])) for i in todo])) if not ok]
+    tops = bisect_all(lambda h: meets_all([(specs[i], Box(top, m)) for i, m in zip(lower, h)]), [hi[i] for i in lower], [1.0 + 1e-9] * len(lower))
+    for i, h in zip(lower, tops):
+        hi[i] = h
+    lows = bisect_all(lambda r: meets_all([(specs[i], Box(m, hi[i])) for i, m in zip(todo, r)]), [lo[i] for i in todo], [top] * len(todo))
+    for i, r in zip(todo, lows):
+        lo[i] = r
+    for i, ok in zip(todo, meets_all([(specs[i], Box(lo[i], hi[i])) for i in todo])):
+        if not ok:
+            raise InfeasibleDesignError(f"{specs[i].names or specs[i].index}: no joint limits found whose whole workspace meets {specs[i].describe()}")
+    return list(zip(lo, hi))
 
 
 # ------------------------------------------------------------------------------------------- designs
@@ -130,72 +151,155 @@ class StrategyDesign:
     rho_sum_max: float | None
     mu_joint_space_constrained: tuple[float, float] | None
 
-    def as_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
+        """The fields, pairs as lists (JSON)."""
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()}
+
+    def record(self) -> dict[str, Scalar]:
+        """The fields as one flat row: each range (low, high) as two columns NAME_min, NAME_max (None where singular)."""
+        row: dict[str, Scalar] = {}
+        for k, v in self.__dict__.items():
+            if k.startswith("mu_"):
+                row[f"{k}_min"], row[f"{k}_max"] = (None, None) if v is None else v
+            else:
+                row[k] = v
+        return row
 
 
 @dataclass(frozen=True)
 class Design:
+    """The designs of one cube (edge `cube`, any unit) and one specification, one per strategy asked for."""
+
     cube: float
     spec: Criterion
     strategies: tuple[StrategyDesign, ...]
 
+    def to_dict(self) -> dict[str, Any]:
+        """{cube, the bounds (`Criterion.to_dict`), strategies: [StrategyDesign.to_dict(), ...]}."""
+        return {"cube": self.cube, **self.spec.to_dict(), "strategies": [s.to_dict() for s in self.strategies]}
 
-def _range(box: Box, index: str = "transmission") -> tuple[float, float]:
-    return (extreme(box, index, "min").value, extreme(box, index, "max").value)
+    def records(self) -> list[dict[str, Scalar]]:
+        """One flat row a strategy: the cube, the bounds, then `StrategyDesign.record`."""
+        return [{"cube": self.cube, **self.spec.to_dict(), **s.record()} for s in self.strategies]
+
+
+@dataclass(frozen=True)
+class Unit:
+    """Stage (i) of one strategy: the unit manipulator's limits (L = 1), Table 3."""
+
+    rho_min: float
+    rho_max: float
+    p_min: float
+    p_max: float
+    rho_sum_max: float | None  # strategy 1's software limit of Section 6, when W_rho is singular
 
 
 def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, float, float | None]:
     """(rho_min, rho_max, p_min, p_max, rho_sum_max) of the unit manipulator, Table 3."""
-    q = limits_for(spec)
+    u = units([spec], (strategy,))[0][0]
+    return u.rho_min, u.rho_max, u.p_min, u.p_max, u.rho_sum_max
+
+
+def stage_one(strategy: int, spec: Criterion, q: QAxisLimits, joint_space: tuple[float, float] | None) -> Unit:
+    """A strategy's unit limits from the Q-axis limits q (strategy 3 of general bounds: from `joint_space_limits`)."""
     if strategy == 1:
         # cube with vertices Q+, Q-; joint limits widened to contain it, eq. (39)
         p_min, p_max = q.p_min, q.p_max
         rho_min, rho_max = cube_joint_range(p_min, p_max)
-        # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+); it removes the singularities only
-        # for mu above ~0.2929 (tests): below, no limit on the joint sum helps and none is reported
-        sum_max: float | None = 3.0 * q.rho_max
-        if not is_singular(Box(rho_min, rho_max)) or is_singular(Box(rho_min, rho_max, rho_sum_max=sum_max)):
-            sum_max = None
-        return rho_min, rho_max, p_min, p_max, sum_max
+        # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+), tried where W_rho is singular
+        sum_max = 3.0 * q.rho_max if is_singular(Box(rho_min, rho_max)) else None
+        return Unit(rho_min, rho_max, p_min, p_max, sum_max)
     if strategy == 2:
         rho_min, rho_max = q.rho_min, q.rho_max
     elif spec.symmetric:
         mu = spec.low
         rho_min, rho_max = float(_gi.symmetric_rho_min(mu)), float(_gi.symmetric_rho_max(mu))  # eq. (36)
     else:
-        rho_min, rho_max = joint_space_limits(spec, q)
+        assert joint_space is not None
+        rho_min, rho_max = joint_space
     p_min, p_max = largest_cube(rho_min, rho_max)
-    return rho_min, rho_max, p_min, p_max, None
+    return Unit(rho_min, rho_max, p_min, p_max, None)
 
 
-def strategy_design(strategy: int, spec: Criterion, cube: float) -> StrategyDesign:
-    rho_min, rho_max, p_min, p_max, sum_max = unit_limits(strategy, spec)
-    if not (p_min < p_max and rho_min < rho_max):
-        raise InfeasibleDesignError(
-            f"{spec.names or spec.index} too tight for double precision ({spec.describe()}): strategy {strategy}'s unit cube has no edge"
-        )
-    L = cube / (p_max - p_min)  # stage (ii): scale so that the cube edge is `cube`
+def units(specs: Sequence[Criterion], chosen: Sequence[int]) -> list[list[Unit]]:
+    """Stage (i) of every chosen strategy for every specification, the searches of all of them together."""
+    qs = [limits_for(s) for s in specs]
+    general = [i for i, s in enumerate(specs) if 3 in chosen and not s.symmetric]
+    joint = dict(zip(general, joint_space_limits_all([specs[i] for i in general], [qs[i] for i in general])))
+    table = [[stage_one(k, s, q, joint.get(i)) for k in chosen] for i, (s, q) in enumerate(zip(specs, qs))]
+    # the software limit removes the singularities only for mu above ~0.2929 (tests): below, no limit on the
+    # joint sum helps and none is reported
+    cut = [(i, j) for i, row in enumerate(table) for j, u in enumerate(row) if u.rho_sum_max is not None]
+    margins = search([(Box(table[i][j].rho_min, table[i][j].rho_max, rho_sum_max=table[i][j].rho_sum_max), "assembly_margin") for i, j in cut])
+    for (i, j), (low, _) in zip(cut, margins):
+        if low.value <= 0:
+            u = table[i][j]
+            table[i][j] = Unit(u.rho_min, u.rho_max, u.p_min, u.p_max, None)
+    for s, row in zip(specs, table):
+        for k, u in zip(chosen, row):
+            if not (u.p_min < u.p_max and u.rho_min < u.rho_max):
+                raise InfeasibleDesignError(f"{s.names or s.index} too tight for double precision ({s.describe()}): strategy {k}'s unit cube has no edge")
+    return table
+
+
+@dataclass(frozen=True)
+class _Ranges:
+    """Transmission ranges of a unit design over its cube, its W_rho (None: singular) and its cut W_rho."""
+
+    cube: tuple[float, float]
+    joint: tuple[float, float] | None
+    cut: tuple[float, float] | None
+
+
+def ranges(table: Sequence[Sequence[Unit]]) -> list[list[_Ranges]]:
+    """The transmission ranges of every unit design, all searched together (never from the closed forms)."""
+    queries: list[tuple[Box, str]] = []
+    for row in table:
+        for u in row:
+            queries.append((Box(u.p_min, u.p_max, "cartesian"), "transmission"))
+            if not is_singular(Box(u.rho_min, u.rho_max)):
+                queries.append((Box(u.rho_min, u.rho_max), "transmission"))
+            if u.rho_sum_max is not None:
+                queries.append((Box(u.rho_min, u.rho_max, rho_sum_max=u.rho_sum_max), "transmission"))
+    found = iter((low.value, high.value) for low, high in search(queries))
+    return [
+        [_Ranges(next(found), None if is_singular(Box(u.rho_min, u.rho_max)) else next(found), None if u.rho_sum_max is None else next(found)) for u in row]
+        for row in table
+    ]
+
+
+def scaled(strategy: int, u: Unit, r: _Ranges, cube: float) -> StrategyDesign:
+    """Stage (ii): the unit design scaled by L = C / (p_max - p_min), so that the cube edge is `cube`."""
+    L = cube / (u.p_max - u.p_min)
     if L > MAX_LENGTH:
-        raise InfeasibleDesignError(f"strategy {strategy} needs L = {L:g} for this cube, beyond {MAX_LENGTH:g}: take a smaller cube")
-    joint = Box(rho_min, rho_max)
-    singular = is_singular(joint)
-    constrained = Box(rho_min, rho_max, rho_sum_max=sum_max) if sum_max is not None else None
+        raise InfeasibleDesignError(f"strategy {strategy} needs L = {L:g} for this cube, beyond {MAX_LENGTH:g}: take a smaller {label('cube')}")
     return StrategyDesign(
         strategy=strategy,
         L=L,
-        rho_min=rho_min * L,
-        rho_max=rho_max * L,
-        delta_rho=(rho_max - rho_min) * L,
-        p_min=p_min * L,
-        p_max=p_max * L,
-        c_over_delta_rho=cube / ((rho_max - rho_min) * L),
-        mu_cube=_range(Box(p_min, p_max, "cartesian")),
-        mu_joint_space=None if singular else _range(joint),
-        joint_space_singular=singular,
-        rho_sum_max=None if sum_max is None else sum_max * L,
-        mu_joint_space_constrained=None if constrained is None else _range(constrained),
+        rho_min=u.rho_min * L,
+        rho_max=u.rho_max * L,
+        delta_rho=(u.rho_max - u.rho_min) * L,
+        p_min=u.p_min * L,
+        p_max=u.p_max * L,
+        c_over_delta_rho=cube / ((u.rho_max - u.rho_min) * L),
+        mu_cube=r.cube,
+        mu_joint_space=r.joint,
+        joint_space_singular=r.joint is None,
+        rho_sum_max=None if u.rho_sum_max is None else u.rho_sum_max * L,
+        mu_joint_space_constrained=r.cut,
     )
+
+
+def designs(cubes: Sequence[float], specs: Sequence[Criterion], chosen: Sequence[int]) -> list[Design]:
+    """The designs of checked cubes and specifications (pairs), in order; each distinct specification is designed once."""
+    distinct = list(dict.fromkeys(specs))
+    table = units(distinct, chosen)
+    found = dict(zip(distinct, zip(table, ranges(table))))
+    return [Design(c, s, tuple(scaled(k, u, r, c) for k, u, r in zip(chosen, *found[s]))) for c, s in zip(cubes, specs)]
+
+
+def _strategies(strategy: Any) -> tuple[int, ...]:
+    return STRATEGIES if strategy is None else (integer("strategy", strategy, STRATEGIES[0], STRATEGIES[-1]),)
 
 
 def design(cube: Any, *, strategy: Any = None, **spec: Any) -> Design:
@@ -204,6 +308,19 @@ def design(cube: Any, *, strategy: Any = None, **spec: Any) -> Design:
     `strategy` is 1, 2 or 3 (default: all three).
     """
     c = length("cube", cube)
-    chosen = STRATEGIES if strategy is None else (integer("strategy", strategy, STRATEGIES[0], STRATEGIES[-1]),)
-    s = criterion(**spec)
-    return Design(c, s, tuple(strategy_design(k, s, c) for k in chosen))
+    chosen = _strategies(strategy)
+    return designs([c], [criterion(**spec)], chosen)[0]
+
+
+def sweep(cube: Any, *, strategy: Any = None, **spec: Any) -> Sweep[Design]:
+    """`design` for many inputs: `cube` and the specification's values may each be a number or a sequence.
+
+    Sequences of the same length are taken pairwise, a single value repeats: sweep(200, mu=[0.4, 0.5]),
+    sweep([100, 200], mu=0.5), sweep(200, mu_min=[0.4, 0.5], mu_max=2). One Design per input, in order;
+    `to_records()` gives one flat row per strategy of each.
+    """
+    n, lists = broadcast({"cube": cube, **spec})
+    chosen = _strategies(strategy)
+    cubes = [length("cube", c) for c in lists.pop("cube", [cube] * n)]
+    specs = [criterion(**{k: v[i] for k, v in lists.items()}) for i in range(n)]
+    return Sweep(designs(cubes, specs, chosen))

@@ -6,23 +6,26 @@ curves: the edges rho_i = rho_j = limit and the face diagonals rho_i = limit, rh
 The derivations found (claim eq27) that below rho_RQ the minimum lies on those curves but
 off the printed points R-, S-; so the extremes are searched numerically (`extremes`), and the
 paper's point formulas are kept for comparison (`point_formula_indices`). The test suite
-checks both against a brute-force search over all of W_rho.
+checks both against a brute-force search over all of W_rho. `global_indices` also takes
+sequences of joint limits, all searched together.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 from numpy.typing import NDArray
 
 from .errors import InputError
-from .extremes import Box, extreme
+from .extremes import Box, Extreme, extreme, search
 from .generated import critical_points as _cp
-from .validate import length, real
+from .sweeps import Scalar, Sweep, broadcast
+from .validate import label, length, real
 
-__all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "RHO_MIN_FLOOR"]
+__all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "Sweep", "RHO_MIN_FLOOR"]
 
 Array = NDArray[np.float64]
 SQRT_3_2 = float(np.sqrt(1.5))
@@ -51,39 +54,73 @@ class GlobalIndices:
     where_max: tuple[float, float, float] | None
     singular: bool
 
+    def to_dict(self) -> dict[str, Any]:
+        """The fields, points as lists (JSON)."""
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.__dict__.items()}
+
+    def records(self) -> list[dict[str, Scalar]]:
+        """One flat row: the points as columns where_min_x, ..., where_max_z (None where singular)."""
+        row: dict[str, Scalar] = {}
+        for k, v in self.__dict__.items():
+            if k.startswith("where_"):
+                row |= {f"{k}_{axis}": None if v is None else v[n] for n, axis in enumerate("xyz")}
+            else:
+                row[k] = v
+        return [row]
+
 
 def check_joint_limits(rho_min: Any, rho_max: Any, L: Any) -> tuple[float, float, float]:
     """Validated (rho_min, rho_max, L): RHO_MIN_FLOOR L <= rho_min <= L <= rho_max <= 2L (eq. 2)."""
     L = length("L", L)
     lo, hi = real("rho_min", rho_min), real("rho_max", rho_max)
+    low, high = label("rho_min"), label("rho_max")
     if lo < RHO_MIN_FLOOR * L:
-        raise InputError(f"rho_min must be at least {RHO_MIN_FLOOR:g} L = {RHO_MIN_FLOOR * L:g} (eq. 2 asks > 0), got {lo:g}")
+        raise InputError(f"{low} must be at least {RHO_MIN_FLOOR:g} L = {RHO_MIN_FLOOR * L:g} (eq. 2 asks > 0), got {lo:g}")
     if hi > 2 * L:
-        raise InputError(f"rho_max must be at most 2L = {2 * L:g} (eq. 2), got {hi:g}")
+        raise InputError(f"{high} must be at most 2L = {2 * L:g} (eq. 2), got {hi:g}")
     if lo >= hi:
-        raise InputError(f"rho_min must be smaller than rho_max, got {lo} >= {hi}")
+        raise InputError(f"{low} must be smaller than {high}, got {lo} >= {hi}")
     if not lo <= L <= hi:
-        raise InputError(f"rho_min <= L <= rho_max must hold (W_rho contains the isotropic point), got [{lo}, {hi}] and L = {L}")
+        raise InputError(f"{low} <= L <= {high} must hold (W_rho contains the isotropic point), got [{lo}, {hi}] and L = {L}")
     return lo, hi, L
 
 
-def global_indices(rho_min: Any, rho_max: Any, L: Any = 1.0) -> GlobalIndices:
-    """mu_min and mu_max over W_rho for the joint limits [rho_min, rho_max] (Section 5.2)."""
-    lo, hi, L = check_joint_limits(rho_min, rho_max, L)
-    box = Box(lo / L, hi / L)
-    low = extreme(box, "transmission", "min")
-    singular = is_singular(box)
-    high = None if singular else extreme(box, "transmission", "max")
+@overload
+def global_indices(rho_min: float, rho_max: float, L: float = 1.0) -> GlobalIndices: ...
+@overload
+def global_indices(rho_min: Sequence[float] | NDArray[Any], rho_max: Any, L: float = 1.0) -> Sweep[GlobalIndices]: ...
+@overload
+def global_indices(rho_min: float, rho_max: Sequence[float] | NDArray[Any], L: float = 1.0) -> Sweep[GlobalIndices]: ...
+
+
+def global_indices(rho_min: Any, rho_max: Any, L: Any = 1.0) -> GlobalIndices | Sweep[GlobalIndices]:
+    """mu_min and mu_max over W_rho for the joint limits [rho_min, rho_max] (Section 5.2).
+
+    rho_min and rho_max may be sequences (or 1-d arrays): then one GlobalIndices per pair, in order
+    (a single value repeats), as a `Sweep` (`to_records()`: one flat row each).
+    """
+    swept = any(not isinstance(v, (str, bytes)) and isinstance(v, (Sequence, np.ndarray)) and np.ndim(v) > 0 for v in (rho_min, rho_max))
+    L = length("L", L)
+    n, lists = broadcast({"rho_min": rho_min, "rho_max": rho_max})
+    lows, highs = (lists.get(name, [value] * n) for name, value in (("rho_min", rho_min), ("rho_max", rho_max)))
+    limits = [check_joint_limits(a, b, L) for a, b in zip(lows, highs)]
+    boxes = [Box(lo / L, hi / L) for lo, hi, _ in limits]
+    found = search([(box, "transmission") for box in boxes])
+    results = [_indices(lo, hi, L, is_singular(box), low, high) for (lo, hi, _), box, (low, high) in zip(limits, boxes, found)]
+    return Sweep(results) if swept else results[0]
+
+
+def _indices(lo: float, hi: float, L: float, singular: bool, low: Extreme, high: Extreme) -> GlobalIndices:
     return GlobalIndices(
         rho_min=lo,
         rho_max=hi,
         L=L,
         mu_min=low.value,
-        mu_max=None if high is None else high.value,
+        mu_max=None if singular else high.value,
         critical_min=low.kind,
-        critical_max=None if high is None else high.kind,
+        critical_max=None if singular else high.kind,
         where_min=_joint_values(low.where, L, lo, hi),
-        where_max=None if high is None else _joint_values(high.where, L, lo, hi),
+        where_max=None if singular else _joint_values(high.where, L, lo, hi),
         singular=singular,
     )
 

@@ -68,7 +68,7 @@ class QAxisLimits:
     def p_max(self) -> float:
         return self.q_plus.p
 
-    def as_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         ends = {k: getattr(self, k) for k in ("chi1", "chi2", "rho_min", "rho_max", "p_min", "p_max")}
         return {"criterion": self.criterion, "bounds": list(self.bounds), "L": self.L, **ends,
                 "q_plus": asdict(self.q_plus), "q_minus": asdict(self.q_minus)}

@@ -61,14 +61,14 @@ class OffsetResult:
             "set": f"the commanded cube [{d.p_min:.1f}, {d.p_max:.1f}]^3 mm",
         }
 
-    def as_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         return {
             "offset": self.offset,
             "model": self.model(),
             "mu_cube": list(self.mu_cube),
             "at_min": list(self.at_min),
             "at_max": list(self.at_max),
-            "design": self.design.as_dict(),
+            "design": self.design.to_dict(),
         }
 
 

@@ -1,10 +1,16 @@
-"""Argument checks shared by the API and the command line. Each names the argument it rejects."""
+"""Argument checks shared by the API and the command line. Each names the argument it rejects.
+
+A message names an argument through `label(name)`: its name in the API, or what the caller of
+`labelled` calls it (the command line: the flag the user typed, `--mu` for `mu`).
+"""
 
 from __future__ import annotations
 
 import math
 import numbers
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
 from fractions import Fraction
 from typing import Any, cast
 
@@ -16,9 +22,27 @@ from .errors import InputError
 MAX_LENGTH = 1e150
 """Largest accepted length (L, a cube edge): squares and products of lengths stay finite."""
 
+_LABELS: ContextVar[Mapping[str, str] | None] = ContextVar("labels", default=None)
+
+
+@contextmanager
+def labelled(labels: Mapping[str, str]) -> Iterator[None]:
+    """Within the block, messages name the argument `name` as labels[name] (the others by their name)."""
+    token = _LABELS.set(labels)
+    try:
+        yield
+    finally:
+        _LABELS.reset(token)
+
+
+def label(name: str) -> str:
+    """How messages name the argument `name` (see `labelled`)."""
+    return (_LABELS.get() or {}).get(name, name)
+
 
 def real(name: str, value: Any) -> float:
     """A finite real number."""
+    name = label(name)
     if isinstance(value, (bool, np.bool_)):
         raise InputError(f"{name} must be a number, got {value!r}")
     try:
@@ -35,7 +59,7 @@ def real(name: str, value: Any) -> float:
 def positive(name: str, value: Any) -> float:
     x = real(name, value)
     if x <= 0:
-        raise InputError(f"{name} must be positive, got {x:g}")
+        raise InputError(f"{label(name)} must be positive, got {x:g}")
     return x
 
 
@@ -43,7 +67,7 @@ def length(name: str, value: Any) -> float:
     """A positive length of at most MAX_LENGTH."""
     x = positive(name, value)
     if x > MAX_LENGTH:
-        raise InputError(f"{name} must be at most {MAX_LENGTH:g} (its squares would overflow), got {x:g}")
+        raise InputError(f"{label(name)} must be at most {MAX_LENGTH:g} (its squares would overflow), got {x:g}")
     return x
 
 
@@ -53,21 +77,21 @@ def in_interval(name: str, value: Any, lo: float, hi: float, *, closed: bool = F
     inside = lo <= x <= hi if closed else lo < x < hi
     if not inside:
         brackets = "[]" if closed else "()"
-        raise InputError(f"{name} must lie in {brackets[0]}{lo:g}, {hi:g}{brackets[1]}, got {x:g}")
+        raise InputError(f"{label(name)} must lie in {brackets[0]}{lo:g}, {hi:g}{brackets[1]}, got {x:g}")
     return x
 
 
 def integer(name: str, value: Any, lo: int, hi: int) -> int:
     """An integer (not a bool, not a float) in [lo, hi]."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) or not lo <= int(value) <= hi:
-        raise InputError(f"{name} must be an integer from {lo} to {hi}, got {_show(value)}")
+        raise InputError(f"{label(name)} must be an integer from {lo} to {hi}, got {_show(value)}")
     return int(value)
 
 
 def one_of(name: str, value: Any, allowed: Collection[Any]) -> Any:
     """One of the allowed values (compared by type and value: True is not 1)."""
     if not any(type(value) is type(a) and value == a for a in allowed):
-        raise InputError(f"{name} must be one of {', '.join(map(repr, allowed))}, got {_show(value)}")
+        raise InputError(f"{label(name)} must be one of {', '.join(map(repr, allowed))}, got {_show(value)}")
     return value
 
 
@@ -83,19 +107,20 @@ def callback(name: str, value: Any) -> Callable[..., Any] | None:
     if value is None:
         return None
     if not callable(value):
-        raise InputError(f"{name} must be a function or None, got {_show(value)}")
+        raise InputError(f"{label(name)} must be a function or None, got {_show(value)}")
     return cast(Callable[..., Any], value)
 
 
 def exact(name: str, value: Any) -> Fraction:
     """A finite real as an exact rational: a Fraction, an integer or a finite float (no text)."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Rational, float, np.floating)):
-        raise InputError(f"{name} must be a Fraction, an integer or a finite float, got {_show(value)}")
+        raise InputError(f"{label(name)} must be a Fraction, an integer or a finite float, got {_show(value)}")
     return Fraction(value) if isinstance(value, numbers.Rational) else Fraction(real(name, value))
 
 
 def vectors(name: str, value: Any) -> NDArray[np.float64]:
     """An array of shape (..., 3) of finite reals."""
+    name = label(name)
     try:
         a = np.asarray(value, dtype=float)
     except (TypeError, ValueError, OverflowError):

@@ -246,7 +246,7 @@ class Volume:
     mu_min: float | None = None
     mu_max: float | None = None
 
-    def as_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         return asdict(self)
 
 

@@ -35,6 +35,7 @@ VALID_CALLS = {
     indices.check_joint_limits: dict(rho_min=0.6, rho_max=1.1, L=1.0),
     indices.point_formula_indices: dict(rho_min=0.6, rho_max=1.1),
     design.design: dict(cube=200.0, strategy=2, mu=0.5),
+    design.sweep: dict(cube=[100.0, 200.0], strategy=2, mu=[0.5, 0.6]),
     design.criterion: dict(mu_min=0.5, mu_max=2.0),
     constants.value: dict(name="mu_star"),
     constants.constants: dict(digits=10),

@@ -1,8 +1,10 @@
 """The three design strategies (Table 3), Section 6, Table 4, the prototype, and Propositions 1-2 and the
 Corollary as properties, checked by brute force (tests/bruteforce.py), not by the closed forms."""
 
+import io
 import json
 
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -57,7 +59,7 @@ def test_reported_ranges_equal_brute_force_over_the_actual_workspaces(table4):
 def test_the_prototype(capsys):
     assert main(["design", "--cube", "200", "--mu", "0.5", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data["cube"] == 200 and data["mu"] == [0.5, 2.0]
+    assert data["cube"] == 200 and (data["mu_min"], data["mu_max"]) == (0.5, 2.0)
     keys = {"strategy", "L", "rho_min", "rho_max", "delta_rho", "p_min", "p_max", "c_over_delta_rho", "mu_cube", "mu_joint_space",
             "joint_space_singular", "rho_sum_max", "mu_joint_space_constrained"}
     assert all(set(s) == keys for s in data["strategies"])
@@ -191,6 +193,70 @@ def test_design_bad_input_one_line_exit_2(capsys, argv, words):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and words in err, err
+
+
+@pytest.mark.parametrize(
+    "given, each",
+    [
+        (dict(cube=200.0, mu=[0.3, 0.5, 0.7]), [dict(cube=200.0, mu=m) for m in (0.3, 0.5, 0.7)]),
+        (dict(cube=[100.0, 300.0], mu=0.5), [dict(cube=c, mu=0.5) for c in (100.0, 300.0)]),
+        (dict(cube=np.array([50.0, 80.0]), mu_min=[0.4, 0.45], mu_max=2.0),
+         [dict(cube=50.0, mu_min=0.4, mu_max=2.0), dict(cube=80.0, mu_min=0.45, mu_max=2.0)]),
+        (dict(cube=1.0, manipulability=(0.5, 0.6), strategy=2), [dict(cube=1.0, manipulability=w, strategy=2) for w in (0.5, 0.6)]),
+        (dict(cube=1.0, condition=[2.5, 3.0], strategy=1), [dict(cube=1.0, condition=k, strategy=1) for k in (2.5, 3.0)]),
+    ],
+)
+def test_a_sweep_gives_the_design_of_each_input_in_order(given, each):
+    swept = dz.sweep(**given)
+    assert isinstance(swept, tuple) and len(swept) == len(each)
+    for d, call in zip(swept, each):
+        assert d == dz.design(call.pop("cube"), **call)
+
+
+def test_a_sweep_designs_like_one_design_at_a_time_across_the_switch_of_strategy_1():
+    """Sweeping batches every search: strategy 1's software limit and W_rho's singularity change with mu (0.2929, 0.5259)."""
+    mus = [0.25, 0.29, 0.296, 0.5, 0.52, 0.5259, 0.526, 0.6, 0.9]
+    assert list(dz.sweep(200.0, mu=mus)) == [dz.design(200.0, mu=m) for m in mus]
+
+
+def test_sweep_records_are_one_flat_row_a_strategy_and_its_json_the_same():
+    swept = dz.sweep([100.0, 200.0], mu=0.5)
+    records = swept.to_records()
+    assert len(records) == 6 and [r["strategy"] for r in records] == [1, 2, 3] * 2 and [r["cube"] for r in records] == [100.0] * 3 + [200.0] * 3
+    assert all(r.keys() == records[0].keys() for r in records)
+    assert all(v is None or isinstance(v, (int, float, str, bool)) for r in records for v in r.values())
+    first = records[0]
+    s1 = swept[0].strategies[0]
+    assert (first["mu_min"], first["mu_max"], first["L"]) == (0.5, 2.0, s1.L)
+    assert (first["mu_cube_min"], first["mu_cube_max"]) == s1.mu_cube and first["mu_joint_space_min"] is None  # singular W_rho
+    assert json.loads(swept.to_json()) == records
+
+
+def test_a_dataframe_takes_the_records_and_the_json_as_they_are():
+    import pandas  # the test extra has it; the package never imports it
+    swept = dz.sweep(200.0, mu=[0.4, 0.5, 0.6])
+    frame = pandas.DataFrame(swept.to_records())
+    assert frame.shape == (9, len(swept.to_records()[0])) and list(frame["strategy"]) == [1, 2, 3] * 3
+    assert frame.loc[frame["strategy"] == 2, "L"].tolist() == [d.strategies[1].L for d in swept]
+    read = pandas.read_json(io.StringIO(swept.to_json()))
+    assert read["L"].tolist() == pytest.approx(frame["L"].tolist(), rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    "given, words",
+    [
+        (dict(cube=[1.0, 2.0, 3.0], mu=[0.4, 0.5]), "cube and mu must give the same number of values, or one: got 3 for cube, 2 for mu"),
+        (dict(cube=200.0, mu=[]), "mu must hold at least one value"),
+        (dict(cube=200.0, mu=[[0.4, 0.5]]), "mu must be a number or a flat sequence of numbers"),
+        (dict(cube=[200.0, -1.0], mu=0.5), "cube must be positive"),
+        (dict(cube=200.0, mu=[0.5, 1.5]), "mu must lie in (0, 1), got 1.5"),
+        (dict(cube=200.0, mu=[0.5], condition=[3.0]), "exactly one criterion"),
+    ],
+)
+def test_a_bad_sweep_names_the_argument(given, words):
+    with pytest.raises(InputError) as raised:
+        dz.sweep(**given)
+    assert words in str(raised.value)
 
 
 def test_design_api_refuses_unknown_strategy():

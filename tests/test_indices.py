@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from orthoglide_sym.generated import global_indices as gi
 
 from orthoglide_sym import indices
 from orthoglide_sym.cli import main
@@ -64,6 +65,33 @@ def test_extremes_lie_on_the_boundary_of_w_rho(comparison):
     for lo, hi, oracle, *_ in comparison:
         inner_low, inner_high = oracle.by_stratum["interior"]
         assert inner_low.value >= oracle.low.value - 1e-12 and inner_high.value <= oracle.high.value + 1e-12, (lo, hi)
+
+
+def _switch_regions():
+    """Joint limits across every switch of the minimiser (27) and of the maximiser (29).
+
+    (27): from S- to the edge family near rho_min = 0.1175 and from the edge family to Q- near 0.2397 (where
+    the printed rho_SR = 0.1093 and rho_RQ = 0.2240 are off, claim eq27), and from Q- to Q+ across phi_QQ (28);
+    (29): from R- to Q+ across phi_RQ (30). Each curve is crossed at a few points, 1e-3 on either side.
+    """
+    near_27 = [(lo, hi) for lo in (*np.linspace(0.112, 0.122, 6), *np.linspace(0.2394, 0.2400, 7)) for hi in (1.02, 1.12, 1.15, 1.22)]
+    qq = np.transpose(gi.qq_curve(np.linspace(0.02, 0.23, 5)))
+    rq = np.transpose(gi.rq_curve(np.linspace(-0.45, -0.05, 5)))
+    across = [(lo + d, hi) for lo, hi in qq for d in (-1e-3, 1e-3)] + [(lo, hi + d) for lo, hi in rq for d in (-1e-3, 1e-3)]
+    return near_27 + [(float(lo), float(hi)) for lo, hi in across if hi < SQRT_3_2]
+
+
+def test_runtime_indices_equal_a_dense_brute_force_across_the_switches_to_1e_9():
+    """The fast search refines every local extreme of its scans: near a switch two of them compete (found:
+    at rho_min = 0.2397 the best sample was the Q- vertex and an interior dip of the edge was missed by 2.7e-5)."""
+    grid = _switch_regions()
+    runtime = indices.global_indices([lo for lo, _ in grid], [hi for _, hi in grid])
+    assert len(runtime) == len(grid)
+    for (lo, hi), r in zip(grid, runtime):
+        oracle = bf.joint_box_extremes(lo, hi, resolution=24)
+        assert (r.rho_min, r.rho_max) == (lo, hi)
+        assert abs(r.mu_min - oracle.low.value) <= 1e-9, (lo, hi, r.mu_min, oracle.low.value)
+        assert abs(r.mu_max - oracle.high.value) <= 1e-9 * oracle.high.value, (lo, hi, r.mu_max, oracle.high.value)
 
 
 @settings(max_examples=15)

@@ -42,13 +42,7 @@ def table(d: Design) -> str:
 def run(args: argparse.Namespace) -> None:
     d = design(args.cube, strategy=args.strategy, mu=args.mu, mu_min=args.mu_min, mu_max=args.mu_max,
                manipulability=args.manipulability, condition=args.condition)
-    data: dict[str, Any] = {"cube": d.cube}
-    if d.spec.index == "transmission":
-        data["mu"] = [d.spec.low, d.spec.high]
-    else:
-        data[d.spec.index] = d.spec.low if d.spec.index == "manipulability" else d.spec.high
-    data["strategies"] = [s.as_dict() for s in d.strategies]
-    emit(args, data, table(d))
+    emit(args, d.to_dict(), table(d))
 
 
 def register(sub: Any) -> None:

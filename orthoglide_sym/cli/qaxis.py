@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> None:
         mu_max=args.mu_max,
         L=args.L,
     )
-    emit(args, limits.as_dict(), _text(limits))
+    emit(args, limits.to_dict(), _text(limits))
 
 
 def register(sub: Any) -> None:

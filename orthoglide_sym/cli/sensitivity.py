@@ -19,7 +19,7 @@ def run(args: argparse.Namespace) -> None:
         f"commanded cube in [{low:.4f}, {high:.4f}]\n"
         f"(design strategy #1, {args.cube:g} mm cube, mu = {args.mu:g}: L = {design.L:.1f} mm)"
     )
-    emit(args, result.as_dict(), text)
+    emit(args, result.to_dict(), text)
 
 
 def register(sub: Any) -> None:

@@ -36,7 +36,7 @@ def run(args: argparse.Namespace) -> None:
         f"{what} = {result.fraction:.5f} +- {result.error:.5f} of {of}\n"
         f"({reading}; {result.samples} ray directions)"
     )
-    emit(args, result.as_dict(), text)
+    emit(args, result.to_dict(), text)
 
 
 def register(sub: Any) -> None:
