@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
-import mpmath
+from typing import TYPE_CHECKING
 
 from .errors import InputError
 from .generated import global_indices as _gen
+from .validate import label
+
+if TYPE_CHECKING:
+    import mpmath
 
 __all__ = ["value", "constants", "STORED_DIGITS"]
 
@@ -14,8 +18,10 @@ STORED_DIGITS = len(_gen.mu_star) - 2  # '0.' + digits
 
 def value(name: str) -> mpmath.mpf:
     """The constant `name` as an mpmath number at the stored precision."""
+    import mpmath  # here: the commands that need no constant start without it
+
     if name not in _gen.CONSTANTS:
-        raise InputError(f"name must be one of the constants {', '.join(_gen.CONSTANTS)}; got {name!r}")
+        raise InputError(f"{label('name')} must be one of the constants {', '.join(_gen.CONSTANTS)}; got {name!r}")
     with mpmath.workdps(STORED_DIGITS + 5):
         return mpmath.mpf(getattr(_gen, name))
 
@@ -23,6 +29,8 @@ def value(name: str) -> mpmath.mpf:
 def constants(digits: int = 30) -> dict[str, str]:
     """Every named constant as a decimal string of `digits` significant digits (1 to 60)."""
     if isinstance(digits, bool) or not isinstance(digits, int) or not 1 <= digits <= STORED_DIGITS:
-        raise InputError(f"digits must be an integer from 1 to {STORED_DIGITS}, got {digits!r}")
+        raise InputError(f"{label('digits')} must be an integer from 1 to {STORED_DIGITS}, got {digits!r}")
+    import mpmath
+
     with mpmath.workdps(STORED_DIGITS + 5):
         return {name: mpmath.nstr(value(name), digits, min_fixed=-mpmath.inf, max_fixed=mpmath.inf) for name in _gen.CONSTANTS}

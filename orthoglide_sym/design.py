@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -166,6 +166,17 @@ class StrategyDesign:
         return row
 
 
+class Excess(NamedTuple):
+    """A strategy whose W_rho (cut by its software limit, if it has one) leaves the specification: the
+    extreme `value` of the specification's index there, past `bound` on the `side` "low" or "high"."""
+
+    strategy: int
+    side: str
+    value: float
+    bound: float
+    software_limit: bool
+
+
 @dataclass(frozen=True)
 class Design:
     """The designs of one cube (edge `cube`, any unit) and one specification, one per strategy asked for."""
@@ -173,6 +184,26 @@ class Design:
     cube: float
     spec: Criterion
     strategies: tuple[StrategyDesign, ...]
+
+    def joint_space_excess(self) -> list[Excess]:
+        """The strategies whose regular W_rho (cut by the software limit where there is one) leaves the bounds.
+
+        Only the cube is designed to meet them (strategies 1 and 2); for the transmission factors the ranges
+        are those reported, for the other indices they are searched here."""
+        regular = [s for s in self.strategies if s.mu_joint_space is not None or s.rho_sum_max is not None]
+        if self.spec.index == "transmission":
+            found = [s.mu_joint_space or s.mu_joint_space_constrained for s in regular]
+        else:
+            boxes = [Box(s.rho_min / s.L, s.rho_max / s.L, rho_sum_max=None if s.rho_sum_max is None else s.rho_sum_max / s.L) for s in regular]
+            found = [(low.value, high.value) for low, high in search([(b, self.spec.index) for b in boxes])]
+        excess = []
+        for s, (low, high) in zip(regular, found):  # type: ignore[misc]
+            limit = s.rho_sum_max is not None
+            if self.spec.low is not None and not self.spec.holds(low, self.spec.high or high, SPEC_TOLERANCE):
+                excess.append(Excess(s.strategy, "low", low, self.spec.low, limit))
+            if self.spec.high is not None and not self.spec.holds(self.spec.low or low, high, SPEC_TOLERANCE):
+                excess.append(Excess(s.strategy, "high", high, self.spec.high, limit))
+        return excess
 
     def to_dict(self) -> dict[str, Any]:
         """{cube, the bounds (`Criterion.to_dict`), strategies: [StrategyDesign.to_dict(), ...]}."""
@@ -183,8 +214,7 @@ class Design:
         return [{"cube": self.cube, **self.spec.to_dict(), **s.record()} for s in self.strategies]
 
 
-@dataclass(frozen=True)
-class Unit:
+class Unit(NamedTuple):
     """Stage (i) of one strategy: the unit manipulator's limits (L = 1), Table 3."""
 
     rho_min: float
@@ -242,8 +272,7 @@ def units(specs: Sequence[Criterion], chosen: Sequence[int]) -> list[list[Unit]]
     return table
 
 
-@dataclass(frozen=True)
-class _Ranges:
+class _Ranges(NamedTuple):
     """Transmission ranges of a unit design over its cube, its W_rho (None: singular) and its cut W_rho."""
 
     cube: tuple[float, float]

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -102,15 +103,14 @@ class Extreme:
 # ------------------------------------------------------------------------------------------- the index
 
 
-@dataclass(frozen=True)
-class _Queries:
+class _Queries(NamedTuple):
     """Per-query parameters of a batch, indexed by query number."""
 
     lo: Array
     hi: Array
     sum_max: Array  # inf without the constraint
     joint: NDArray[np.bool_]
-    index: NDArray[np.int_]  # position in INDICES
+    measure: NDArray[np.int_]  # the index, by its position in INDICES
 
     @classmethod
     def of(cls, queries: Sequence[tuple[Box, str]]) -> _Queries:
@@ -130,7 +130,7 @@ def _evaluate(qs: _Queries, query: NDArray[np.int_], x: Array) -> tuple[Array, A
 
 
 def _evaluate_chunk(qs: _Queries, query: NDArray[np.int_], x: Array) -> tuple[Array, Array]:
-    lo, hi, sum_max, joint, index = qs.lo[query], qs.hi[query], qs.sum_max[query], qs.joint[query], qs.index[query]
+    lo, hi, sum_max, joint, index = qs.lo[query], qs.hi[query], qs.sum_max[query], qs.joint[query], qs.measure[query]
     slack = 1e-12 * np.maximum(1.0, np.abs(hi))
     inside = (np.minimum(np.minimum(x[0], x[1]), x[2]) >= lo - slack) & (np.maximum(np.maximum(x[0], x[1]), x[2]) <= hi + slack)
     inside &= x[0] + x[1] + x[2] <= sum_max * (1 + 1e-12)
@@ -162,8 +162,7 @@ def _evaluate_chunk(qs: _Queries, query: NDArray[np.int_], x: Array) -> tuple[Ar
 # ------------------------------------------------------------------------------------------- the pieces
 
 
-@dataclass(frozen=True)
-class _Pieces:
+class _Pieces(NamedTuple):
     """The pieces of all queries: point = origin + u @ axes, u in [lo, hi] (per parameter; 0 beyond dim)."""
 
     query: NDArray[np.int_]
@@ -257,8 +256,7 @@ STENCILS = {1: _stencil(LINE_STENCIL, 1), 2: _stencil(FACE_STENCIL, 2)}
 SHRINK = {1: (LINE_STENCIL - 1) / 2, 2: (FACE_STENCIL - 1) / 2}
 
 
-@dataclass
-class _Candidates:
+class _Candidates(NamedTuple):
     """Points being refined: on which piece, for which pick (0: min, 1: max), where, their value, half-width."""
 
     piece: NDArray[np.int_]

@@ -75,13 +75,13 @@ def check_joint_limits(rho_min: Any, rho_max: Any, L: Any) -> tuple[float, float
     lo, hi = real("rho_min", rho_min), real("rho_max", rho_max)
     low, high = label("rho_min"), label("rho_max")
     if lo < RHO_MIN_FLOOR * L:
-        raise InputError(f"{low} must be at least {RHO_MIN_FLOOR:g} L = {RHO_MIN_FLOOR * L:g} (eq. 2 asks > 0), got {lo:g}")
+        raise InputError(f"{low} must be at least {RHO_MIN_FLOOR:g} x {label('L')} = {RHO_MIN_FLOOR * L:g} (eq. 2 asks > 0), got {lo:g}")
     if hi > 2 * L:
-        raise InputError(f"{high} must be at most 2L = {2 * L:g} (eq. 2), got {hi:g}")
+        raise InputError(f"{high} must be at most 2 x {label('L')} = {2 * L:g} (eq. 2), got {hi:g}")
     if lo >= hi:
         raise InputError(f"{low} must be smaller than {high}, got {lo} >= {hi}")
     if not lo <= L <= hi:
-        raise InputError(f"{low} <= L <= {high} must hold (W_rho contains the isotropic point), got [{lo}, {hi}] and L = {L}")
+        raise InputError(f"{low} <= {label('L')} <= {high} must hold (W_rho contains the isotropic point), got [{lo}, {hi}] and {label('L')} = {L}")
     return lo, hi, L
 
 

@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import kinematics as _gen
-from .validate import length, sign, vectors
+from .validate import label, length, sign, vectors
 
 __all__ = ["inverse_kinematics", "direct_kinematics", "SINGULAR_TOLERANCE", "SMALLEST_JOINT"]
 
@@ -47,7 +47,7 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
         radicand = 1.0 - (np.sum(unit**2, axis=-1, keepdims=True) - unit**2)
         outside = np.any(radicand < -SINGULAR_TOLERANCE, axis=-1)
     if np.any(outside):
-        raise OutsideWorkspaceError(f"p = {_first(outside, p)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics")
+        raise OutsideWorkspaceError(f"p = {_first(outside, p)} is outside the cylinders C_L ({label('L')} = {L:g}): no inverse kinematics")
     singular = np.any(radicand <= SINGULAR_TOLERANCE, axis=-1)
     if np.any(singular):
         raise SingularPoseError(f"p = {_first(singular, p)} is a serial singularity (a bar orthogonal to its prismatic axis)")
@@ -62,7 +62,7 @@ def _branch(branch: Any) -> tuple[int, int, int]:
     except (TypeError, InputError):
         signs = ()
     if len(signs) != 3:
-        raise InputError(f"branch must be three signs +1/-1, got {branch!r}")
+        raise InputError(f"{label('branch')} must be three signs +1/-1, got {branch!r}")
     return signs[0], signs[1], signs[2]
 
 
@@ -80,14 +80,15 @@ def direct_kinematics(rho: Any, L: float = 1.0, mode: int = -1) -> Array:
     if np.any(rho <= 0):
         raise InputError(f"rho must be positive (eq. 2), got {_first(np.any(rho <= 0, axis=-1), rho)}")
     if np.any(rho > 2 * L):
-        raise InputError(f"rho must be at most 2L = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
+        raise InputError(f"rho must be at most 2 x {label('L')} = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
     if np.any(rho < SMALLEST_JOINT * L):
-        raise InputError(f"rho must be at least {SMALLEST_JOINT:g} L, got {_first(np.any(rho < SMALLEST_JOINT * L, axis=-1), rho)}")
+        small = _first(np.any(rho < SMALLEST_JOINT * L, axis=-1), rho)
+        raise InputError(f"rho must be at least {SMALLEST_JOINT:g} x {label('L')} = {SMALLEST_JOINT * L:g}, got {small}")
     unit = rho / L  # eq. (4) is homogeneous: solved at L = 1 and scaled, so no power of L can overflow
     margin = _gen.direct_kinematics_margin(unit[..., 0], unit[..., 1], unit[..., 2], 1.0)
     if np.any(margin < -SINGULAR_TOLERANCE):
         raise OutsideWorkspaceError(
-            f"rho = {_first(margin < -SINGULAR_TOLERANCE, rho)} is outside the region R_L of L = {L:g}: no direct kinematics"
+            f"rho = {_first(margin < -SINGULAR_TOLERANCE, rho)} is outside the region R_L ({label('L')} = {L:g}): no direct kinematics"
         )
     if np.any(margin <= SINGULAR_TOLERANCE):
         raise SingularPoseError(f"rho = {_first(margin <= SINGULAR_TOLERANCE, rho)} is a parallel singularity (B^2 = 4AC)")

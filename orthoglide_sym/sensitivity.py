@@ -26,7 +26,7 @@ from .errors import InputError, OutsideWorkspaceError, SingularPoseError
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
 from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
-from .validate import real
+from .validate import label, real
 from .workspace import factors_from_pose
 
 __all__ = ["prototype_design", "encoder_offset", "OffsetResult"]
@@ -62,7 +62,9 @@ class OffsetResult:
         }
 
     def to_dict(self) -> dict[str, Any]:
+        """Every length (the offset, the points, the design's) in mm, as `unit` says."""
         return {
+            "unit": "mm",
             "offset": self.offset,
             "model": self.model(),
             "mu_cube": list(self.mu_cube),
@@ -75,14 +77,15 @@ class OffsetResult:
 def _factors_at(commanded: Array, delta: Array) -> Array:
     """Factors (n, 3) at the actual poses of commanded points (L = 1) with joint offsets delta (3,)."""
     rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
+    too_large = f"the {label('offset')} is too large for the {label('design')}"
     if np.any((rho < SMALLEST_JOINT) | (rho > 2.0)):
-        raise OutsideWorkspaceError("the offset takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
+        raise OutsideWorkspaceError(f"{too_large}: it takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
     if np.any(_gk.direct_kinematics_margin(*rho.T, 1.0) <= SINGULAR_TOLERANCE):
-        raise OutsideWorkspaceError("the offset takes the joints of the cube onto or beyond the parallel singularity")
+        raise OutsideWorkspaceError(f"{too_large}: it takes the joints of the cube onto or beyond the parallel singularity")
     actual = np.stack(_gk.direct_kinematics(*rho.T, 1.0, -1), axis=-1)
     args = tuple(np.ascontiguousarray(a) for a in (*actual.T, *rho.T))
     if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
-        raise SingularPoseError("the offset takes the cube onto the parallel singularity")
+        raise SingularPoseError(f"{too_large}: it takes the cube onto the parallel singularity")
     return np.stack(factors_from_pose(*args), axis=-1)
 
 
@@ -109,7 +112,7 @@ def encoder_offset(offset: float, joints: str = AXES, design: StrategyDesign | N
     """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
     offset = real("offset", offset)
     if not isinstance(joints, str) or not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
-        raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
+        raise InputError(f"{label('joints')} must be distinct letters of 'xyz', got {joints!r}")
     if design is not None and not isinstance(design, StrategyDesign):
         raise InputError(f"design must be a design.StrategyDesign (see prototype_design), got {type(design).__name__}")
     design = prototype_design() if design is None else design

@@ -65,3 +65,77 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, words):
 def test_python_dash_m_runs_the_command():
     run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "dk", "1", "1", "1"], capture_output=True, text=True)
     assert run.returncode == 0 and "p = (0, 0, 0)" in run.stdout
+
+
+SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures")
+# the examples of the help that write files or take long (report, figures, certify --record, the default volume)
+LONG = ("report", "figures", "--record", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n")
+
+
+def _help(capsys, *argv):
+    with pytest.raises(SystemExit) as done:
+        main([*argv, "--help"])
+    assert done.value.code == 0
+    return capsys.readouterr().out
+
+
+@pytest.mark.parametrize("command", [*SUBCOMMANDS, "workspace volume"])
+def test_every_help_shows_examples_and_the_unit_of_every_length(capsys, command):
+    text = _help(capsys, *command.split())
+    units = text.split("\nunits: ")[1].splitlines()[0]
+    assert "unit" in units or "no length" in units or "mm" in units, units
+    examples = text.split("\nexamples:\n")[1].splitlines()
+    assert examples and all(e.startswith(f"  orthoglide {command.split()[0]}") for e in examples), examples
+
+
+@pytest.mark.parametrize("command", [c for c in SUBCOMMANDS if c not in ("report", "figures")] + ["workspace volume"])
+def test_the_examples_of_the_help_run(capsys, command, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    examples = _help(capsys, *command.split()).split("\nexamples:\n")[1].splitlines()
+    for example in examples:
+        argv = example.split("(")[0].split()[1:]
+        if any(word in example + "\n" for word in LONG) or argv[:2] == ["certify", "--what"] and argv[2] != "constants":
+            continue
+        assert main(argv) == 0, example
+        assert capsys.readouterr().out.strip(), example
+
+
+@pytest.mark.parametrize("argv, expected", [
+    (["ik", "-1e-5", "0", "0", "--json"], "rho"),
+    (["ik", "-1E-5", "-.5", "-0.25"], "rho ="),
+    (["sensitivity", "--offset", "-1e-3", "--json"], "mu_cube"),
+    (["qaxis", "--mu-min", "0.4", "--mu-max", "2e0", "--L", "3.1e2"], "rho in"),
+])
+def test_negative_numbers_in_exponent_form_are_values(capsys, argv, expected):
+    """argparse took -1e-5 for an option: 'expected one argument', 'the following arguments are required: P'."""
+    code, out, err = run(capsys, *argv)
+    assert code == 0 and err == "" and expected in out
+    if argv[0] == "ik":
+        assert json.loads(run(capsys, "ik", "-1e-5", "0", "0", "--json")[1])["p"] == [-1e-5, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["ik", "-inf", "0", "0"], "argument P: expected a finite number, got '-inf'"),
+    (["dk", "-1e-5", "1", "1"], "rho must be positive"),
+    (["sensitivity", "--offset", "-1e3"], "the --offset is too large for the design of --cube and --mu"),
+    (["indices", "--rho-min", "0.5", "--rho-max", "1.2", "--L", "0.5"], "--rho-max must be at most 2 x --L = 1"),
+    (["qaxis", "--mu", "0.5", "--transmission", "0.5"], "give exactly one criterion: --mu (or --transmission)"),
+    (["qaxis", "--mu", "1.5"], "--mu must lie in (0, 1)"),
+    (["qaxis", "--transmission", "1.5"], "--transmission must lie in (0, 1)"),
+])
+def test_errors_name_the_flag_the_user_typed(capsys, argv, words):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == "" and err == f"orthoglide: error: {words}" + err.split(words, 1)[1] and err.count("\n") == 1, err
+
+
+def test_qaxis_mu_and_its_other_name_transmission_agree(capsys):
+    assert run(capsys, "qaxis", "--mu", "0.5", "--json")[1] == run(capsys, "qaxis", "--transmission", "0.5", "--json")[1]
+
+
+def test_a_command_imports_only_what_it_needs():
+    """`orthoglide design` starts without the certificates, the report, the figures' data and mpmath."""
+    code = ("import sys; from orthoglide_sym.cli import main; main(['design', '--cube', '200', '--mu', '0.5', '--strategy', '2']); "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in ('mpmath', 'flint', 'matplotlib', 'sympy') "
+            "or m.startswith(('orthoglide_sym.certify', 'orthoglide_sym.report', 'orthoglide_sym.plotting', 'orthoglide_sym.claims'))))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.splitlines()[-1] == "[]"

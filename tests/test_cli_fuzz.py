@@ -33,7 +33,8 @@ VALID = {
     "verify": (["verify", "--json"], []),
     "ik": (["ik"], [("P1", "0.1"), ("P2", "-0.2"), ("P3", "0.3"), ("--L", "1.5"), ("--branch", "+")]),
     "dk": (["dk", "--json"], [("RHO1", "1"), ("RHO2", "0.9"), ("RHO3", "1.1"), ("--L", "1"), ("--mode", "-")]),
-    "qaxis --transmission": (["qaxis", "--json"], [("--transmission", "0.5"), ("--L", "2")]),
+    "qaxis --mu": (["qaxis", "--json"], [("--mu", "0.5"), ("--L", "2")]),
+    "qaxis --transmission": (["qaxis"], [("--transmission", "0.5"), ("--L", "2")]),
     "qaxis --manipulability": (["qaxis"], [("--manipulability", "0.3")]),
     "qaxis --condition": (["qaxis"], [("--condition", "3")]),
     "qaxis --mu-min": (["qaxis"], [("--mu-min", "0.4"), ("--mu-max", "2")]),
@@ -51,7 +52,7 @@ VALID = {
     "report": (["report", "--no-figures"], [("--out", "out")]),
     "figures": (["figures", "--draft"], [("--out", "out"), ("--only", "fig5")]),
 }
-FAST = ["ik", "dk", "qaxis --manipulability", "qaxis --condition", "qaxis --mu-min", "qaxis --transmission", "indices",
+FAST = ["ik", "dk", "qaxis --manipulability", "qaxis --condition", "qaxis --mu-min", "qaxis --mu", "qaxis --transmission", "indices",
         "constants", "workspace volume", "certify"]
 SLOW = ["design --mu", "design --mu-min", "design --manipulability", "design --condition", "sensitivity",
         "certify --record", "report", "figures"]
@@ -98,9 +99,9 @@ def argv_of(base, replace=(), drop=None, add=()):
 
 
 def names(key):
-    """The spellings that name a slot in a message: the option, bare or with underscores; a metavar."""
+    """The spellings that name a slot in a message: the option as the user typed it; a metavar."""
     positional = {"P": ("P", "p", "point"), "RHO": ("RHO", "rho")}.get(key.rstrip("123"))
-    return positional or (key, key[2:], key[2:].replace("-", "_"))
+    return positional or (key,)
 
 
 def named(key, line):
@@ -178,9 +179,10 @@ def test_the_base_command_lines_are_valid(base):
 
 
 def test_names_are_found_as_words_only():
-    assert named("--mu", "argument --mu: expected one argument") and named("--mu", "give one criterion: mu, condition")
-    assert not named("--mu", "mu_max must be finite, got inf") and not named("--mu", "argument --mu-min: expected")
-    assert named("--rho-max", "rho_max must be at most 2L = 2") and named("--L", "rho_max must be at most 2L = 2")
+    assert named("--mu", "argument --mu: expected one argument") and named("--mu", "give one criterion: --mu, --condition")
+    assert not named("--mu", "--mu-max must be finite, got inf") and not named("--mu", "argument --mu-min: expected")
+    assert not named("--mu", "give one criterion: mu, condition") and not named("--rho-max", "rho_max must be at most 2L = 2")
+    assert named("--rho-max", "--rho-max must be at most 2 x --L = 2") and named("--L", "--rho-max must be at most 2 x --L = 2")
     assert named("P2", "the following arguments are required: P") and not named("RHO1", "rho_max must be positive")
 
 

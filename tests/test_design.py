@@ -5,6 +5,7 @@ import io
 import json
 
 import numpy as np
+import pandas as pd  # the test extra has it; the package never imports it
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -178,21 +179,75 @@ def test_symmetric_bounds_by_bisection_reproduce_eq36():
 @pytest.mark.parametrize(
     "argv, words",
     [
-        (["design", "--cube", "200", "--mu", "1.5"], "mu must lie in (0, 1)"),
-        (["design", "--cube", "-1", "--mu", "0.5"], "cube must be positive"),
-        (["design", "--cube", "nan", "--mu", "0.5"], "finite number"),
-        (["design", "--cube", "200"], "exactly one criterion"),
-        (["design", "--cube", "200", "--mu", "0.5", "--condition", "3"], "exactly one criterion"),
-        (["design", "--cube", "200", "--mu-min", "0.5"], "together"),
-        (["design", "--cube", "200", "--mu-min", "1.2", "--mu-max", "2"], "mu_min must lie"),
-        (["design", "--cube", "200", "--mu-min", "0.5", "--mu-max", "0.9"], "mu_max must lie"),
-        (["design", "--cube", "200", "--mu", "0.5", "--strategy", "4"], "expected 1, 2 or 3"),
+        (["design", "--cube", "200", "--mu", "1.5"], "error: --mu must lie in (0, 1), got 1.5"),
+        (["design", "--cube", "-1", "--mu", "0.5"], "error: --cube must be positive"),
+        (["design", "--cube", "nan", "--mu", "0.5"], "argument --cube: expected a finite number"),
+        (["design", "--cube", "200"], "give exactly one criterion: --mu (or --transmission), --mu-min with --mu-max, --manipulability, or --condition"),
+        (["design", "--cube", "200", "--mu", "0.5", "--condition", "3"], "exactly one criterion: --mu (or --transmission), --mu-min with --mu-max, "
+                                                                          "--manipulability, or --condition (got --mu, --condition)"),
+        (["design", "--cube", "200", "--mu-min", "0.5"], "--mu-min and --mu-max must be given together (got --mu-min)"),
+        (["design", "--cube", "200", "--mu-min", "1.2", "--mu-max", "2"], "--mu-min must lie in (0, 1)"),
+        (["design", "--cube", "200", "--mu-min", "0.5", "--mu-max", "0.9"], "--mu-max must lie in (1, inf)"),
+        (["design", "--cube", "200", "--mu", "0.5", "--strategy", "4"], "argument --strategy: expected 1, 2 or 3"),
+        (["design", "--cube", "200", "--mu", "1e-20"], "error: --mu too loose for double precision"),
+        (["design", "--cube", "200", "--mu", str(1 - 2**-53), "--strategy", "3"], "error: --mu too tight for double precision"),
+        (["design", "--cube", "1e150", "--mu", "0.5"], "take a smaller --cube"),
+        (["design", "--cube", "100", "200", "--mu", "0.3", "0.4", "0.5"],
+         "--cube and --mu must give the same number of values, or one: got 2 for --cube, 3 for --mu"),
+        (["design", "--cube", "200", "--mu", "0.5", "--json", "--csv"], "argument --csv: not allowed with argument --json"),
     ],
 )
-def test_design_bad_input_one_line_exit_2(capsys, argv, words):
+def test_design_bad_input_one_line_exit_2_naming_the_flag(capsys, argv, words):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and words in err, err
+
+
+def test_design_command_sweeps_with_several_values(capsys):
+    """--json prints one design, or a list of them; --csv a table of the sweep's records."""
+    assert main(["design", "--cube", "200", "--mu", "0.3", "0.4", "0.5", "--json"]) == 0
+    listed = json.loads(capsys.readouterr().out)
+    assert [d["mu_min"] for d in listed] == [0.3, 0.4, 0.5] and listed == [d.to_dict() for d in dz.sweep(200.0, mu=[0.3, 0.4, 0.5])]
+    assert main(["design", "--cube", "200", "--mu", "0.5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == dz.design(200.0, mu=0.5).to_dict()
+    assert main(["design", "--cube", "100", "200", "--mu", "0.5", "--strategy", "2", "--csv"]) == 0
+    table = pd.read_csv(io.StringIO(capsys.readouterr().out))
+    assert list(table["cube"]) == [100.0, 200.0] and list(table["L"]) == [d.strategies[0].L for d in dz.sweep([100.0, 200.0], mu=0.5, strategy=2)]
+    assert main(["design", "--cube", "200", "--mu", "0.4", "0.5"]) == 0
+    assert capsys.readouterr().out.count("Designs for a 200 x 200 x 200 cube") == 2
+
+
+@pytest.mark.parametrize("cube, spec", [("200", ["--mu", "0.5"]), ("200", ["--mu", "0.2"]), ("0.2", ["--condition", "3"]),
+                                        ("1e-3", ["--mu-min", "0.3", "--mu-max", "3"]), ("0.05", ["--mu", "0.1"]), ("99999", ["--mu", "0.5"]),
+                                        ("3e12", ["--manipulability", "0.3"])])
+def test_the_design_table_fits_100_columns_with_one_precision_a_column(capsys, cube, spec):
+    assert main(["design", "--cube", cube, *spec]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert max(map(len, lines)) <= 100
+    head = next(i for i, line in enumerate(lines) if line.startswith("strategy"))
+    rows = [line.split() for line in lines[head + 1 : head + 4]]
+    for column in range(1, 8):  # the lengths and C/drho: as many decimals in every row
+        assert len({len(r[column].partition(".")[2]) for r in rows}) == 1, (column, rows)
+
+
+def test_a_strategy_whose_w_rho_exceeds_the_bounds_says_so(capsys):
+    """Strategy 2 at mu = 0.2: the cube meets [0.2, 5], its W_rho reaches 5.8; strategy 1's W_rho is singular."""
+    assert main(["design", "--cube", "200", "--mu", "0.2"]) == 0
+    notes = capsys.readouterr().out.split("\n\n")[-1].splitlines()
+    assert notes == ["strategy 1: W_rho holds the parallel singularity, and no limit on rho_x+rho_y+rho_z removes it",
+                     "strategy 2: W_rho exceeds the bounds, mu up to 5.815 against 5 (not its cube)"]
+    assert main(["design", "--cube", "200", "--mu", "0.6"]) == 0  # above mu*: strategy 2's W_rho meets the bounds (the Corollary)
+    assert "strategy 1: W_rho exceeds" in (out := capsys.readouterr().out) and "strategy 2: W_rho exceeds" not in out
+    assert main(["design", "--cube", "200", "--condition", "3", "--strategy", "2"]) == 0
+    assert "strategy 2: W_rho exceeds the bounds, condition number up to 3.015 against 3 (not its cube)" in capsys.readouterr().out
+
+
+def test_design_excess_is_searched_over_the_actual_joint_space():
+    d = dz.design(1.0, condition=3.0, strategy=2)
+    s = d.strategies[0]
+    joint = bf.joint_box_extremes(s.rho_min / s.L, s.rho_max / s.L, index="condition")
+    (excess,) = d.joint_space_excess()
+    assert (excess.strategy, excess.side, excess.bound) == (2, "high", 3.0) and excess.value == pytest.approx(joint.high.value, rel=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -233,7 +288,7 @@ def test_sweep_records_are_one_flat_row_a_strategy_and_its_json_the_same():
 
 
 def test_a_dataframe_takes_the_records_and_the_json_as_they_are():
-    import pandas  # the test extra has it; the package never imports it
+    pandas = pd
     swept = dz.sweep(200.0, mu=[0.4, 0.5, 0.6])
     frame = pandas.DataFrame(swept.to_records())
     assert frame.shape == (9, len(swept.to_records()[0])) and list(frame["strategy"]) == [1, 2, 3] * 3

@@ -133,10 +133,10 @@ def test_critical_points_named_as_in_the_paper():
 @pytest.mark.parametrize(
     "lo, hi, words",
     [
-        (0, 1.1, "rho_min must be at least 1e-06 L"),
-        (5e-7, 1.1, "rho_min must be at least 1e-06 L"),
+        (0, 1.1, "rho_min must be at least 1e-06 x L"),
+        (5e-7, 1.1, "rho_min must be at least 1e-06 x L"),
         (0.5, 0.4, "smaller than rho_max"),
-        (0.5, 2.5, "at most 2L"),
+        (0.5, 2.5, "at most 2 x L = 2"),
         (1.1, 1.2, "contains the isotropic point"),
         (float("nan"), 1.1, "finite"),
     ],

@@ -132,7 +132,7 @@ def test_bad_criteria_raise_input_error_naming_the_argument(kwargs, words):
     [
         (["--transmission", "0.5", "--condition", "2"], "exactly one criterion"),
         ([], "exactly one criterion"),
-        (["--mu-max", "2"], "got mu_max"),
+        (["--mu-max", "2"], "got --mu-max"),
         (["--manipulability", "1.5"], "manipulability must lie in (0, 1)"),
         (["--condition", "0.5"], "condition must lie in (1, inf)"),
         (["--transmission", "nan"], "expected a finite number"),

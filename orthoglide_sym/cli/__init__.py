@@ -11,28 +11,34 @@ import argparse
 import os
 import sys
 from collections.abc import Sequence
+from importlib import import_module
 
 from .. import __version__
 from ..errors import OrthoglideError
-from . import certify, constants, design, dk, figures, ik, indices, qaxis, report, sensitivity, verify, workspace
 from .support import Parser, UsageError
 
 # in the order of the paper
-SUBCOMMANDS = (verify, ik, dk, qaxis, indices, constants, design, certify, workspace, sensitivity, report, figures)
+SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures")
 
 
-def parser() -> argparse.ArgumentParser:
+def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
+    """The parser; when argv names a subcommand only its module is imported (the others' stay stubs, never parsed)."""
     top = Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
     top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
     sub = top.add_subparsers(dest="command", required=True, parser_class=Parser)
-    for command in SUBCOMMANDS:
-        command.register(sub)
+    named = next((a for a in argv if not a.startswith("-")), None)
+    for name in SUBCOMMANDS:
+        if named in SUBCOMMANDS and name != named:
+            sub.add_parser(name)
+        else:
+            import_module(f"{__name__}.{name}").register(sub)
     return top
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     try:
-        args = parser().parse_args(argv)
+        argv = sys.argv[1:] if argv is None else list(argv)
+        args = parser(argv).parse_args(argv)
         args.run(args)
     except (UsageError, OrthoglideError) as exc:
         print(f"orthoglide: error: {exc}", file=sys.stderr)

@@ -12,7 +12,7 @@ from .. import certify
 from ..atomic import write_atomic
 from ..errors import InputError
 from ..progress import bar
-from .support import output_file
+from .support import command, output_file, runs
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
@@ -73,9 +73,11 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularity-freeness")
+    p = command(sub, "certify", "rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularity-freeness",
+                units="joint values in units of L (L = 1); the prototype's joint spaces as designed for mu = 0.5",
+                examples=["certify --what constants", "certify --what singularity --json", "certify --record derivations/certificates.json"])
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
-    p.set_defaults(run=run)
+    runs(p, run)

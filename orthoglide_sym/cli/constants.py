@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from ..constants import constants
-from .support import emit
+from .support import command, emit, runs
 
 
 def run(args: argparse.Namespace) -> None:
@@ -23,7 +23,9 @@ def _digits(text: str) -> int:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("constants", help="the paper's named constants, from the derivations")
+    p = command(sub, "constants", "the paper's named constants (mu*, rho_SR, rho_RQ, ...), from the derivations",
+                units="joint values (rho_*) in units of L (L = 1); the transmission factors (mu*) have none",
+                examples=["constants", "constants --digits 50 --json"])
     p.add_argument("--digits", type=_digits, default=30, help="significant digits, 1 to 60 (default 30)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=run)
+    runs(p, run)

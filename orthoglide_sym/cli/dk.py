@@ -9,11 +9,11 @@ import numpy as np
 
 from .. import jacobian, kinematics
 from ..validate import positive
-from .support import emit, fmt, number, sign
+from .support import command, emit, fmt, number, runs, sign
 
 
 def run(args: argparse.Namespace) -> None:
-    L = positive("--L", args.L)
+    L = positive("L", args.L)
     rho = np.array(args.rho)
     p = kinematics.direct_kinematics(rho, L, args.mode)
     det = float(np.linalg.det(jacobian.inverse_jacobian(p, L))) if np.dot(p, p) < L**2 else None
@@ -25,9 +25,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("dk", help="direct kinematics, eq. (4)")
+    p = command(sub, "dk", "direct kinematics, eq. (4): the tool point of joint values", units="every length (rho, p) in the unit of L",
+                examples=["dk 1 0.9 1.1", "dk 310.6 300 320 --L 310.6 --json", "dk 1 1 1 --mode +"])
     p.add_argument("rho", nargs=3, type=number, metavar="RHO", help="joint values: rho_x rho_y rho_z")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--mode", type=sign, default=-1, help="assembly mode m, + or - (default -, the isotropic point's)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=run)
+    runs(p, run)

@@ -9,7 +9,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
-from .support import output_folder
+from .support import command, output_folder, runs
 
 
 def _figures() -> ModuleType:
@@ -38,8 +38,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("figures", help="the paper's figures as PNG and SVG (needs the extra 'figures': matplotlib)")
+    p = command(sub, "figures", "the paper's figures as PNG and SVG (needs the extra 'figures': matplotlib)",
+                units="lengths on the axes in units of L (the paper's normalised manipulator, L = 1)",
+                examples=["figures --out figures", "figures --out figures --only fig9a --draft"])
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--only", choices=list(CAPTIONS), metavar="NAME", help=f"one figure: {', '.join(CAPTIONS)}")
     p.add_argument("--draft", action="store_true", help="coarse, fast grids")
-    p.set_defaults(run=run)
+    runs(p, run)

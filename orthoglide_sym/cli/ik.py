@@ -9,11 +9,11 @@ import numpy as np
 
 from .. import kinematics
 from ..validate import positive
-from .support import emit, fmt, number, sign
+from .support import command, emit, fmt, number, runs, sign
 
 
 def run(args: argparse.Namespace) -> None:
-    L = positive("--L", args.L)
+    L = positive("L", args.L)
     p = np.array(args.point)
     rho = kinematics.inverse_kinematics(p, L, tuple(args.branch))
     within_limits = bool(np.all((rho > 0) & (rho <= 2 * L)))
@@ -28,9 +28,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("ik", help="inverse kinematics, eq. (3)")
+    p = command(sub, "ik", "inverse kinematics, eq. (3): the joint values of a tool point", units="every length (p, rho) in the unit of L",
+                examples=["ik 0.1 -0.2 0.3", "ik -1e-5 0 0 --L 310.6 --json", "ik 0.1 0.2 0.3 --branch + - +"])
     p.add_argument("point", nargs=3, type=number, metavar="P", help="tool point: px py pz")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--branch", nargs=3, type=sign, default=[1, 1, 1], metavar="S", help="configuration indices, + or - (default + + +)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=run)
+    runs(p, run)

@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from ..qaxis import QAxisLimits, QAxisPoint, qaxis_limits
-from .support import emit, number
+from .support import command, emit, number, runs
 
 _INDICES = (
     ("manipulability w (8)", "manipulability"),
@@ -39,25 +39,21 @@ def _text(limits: QAxisLimits) -> str:
 
 
 def run(args: argparse.Namespace) -> None:
-    limits = qaxis_limits(
-        manipulability=args.manipulability,
-        condition=args.condition,
-        transmission=args.transmission,
-        mu_min=args.mu_min,
-        mu_max=args.mu_max,
-        L=args.L,
-    )
+    limits = qaxis_limits(mu=args.mu, transmission=args.transmission, mu_min=args.mu_min, mu_max=args.mu_max,
+                          manipulability=args.manipulability, condition=args.condition, L=args.L)
     emit(args, limits.to_dict(), _text(limits))
 
 
 def register(sub: Any) -> None:
-    """qaxis."""
-    p = sub.add_parser("qaxis", help="joint limits from one dexterity bound on the Q-axis, Section 4")
+    p = command(sub, "qaxis", "joint limits from one dexterity bound along the Q-axis (Section 4)",
+                units="the joint and Cartesian limits (rho, p) in the unit of L; chi and the indices have none",
+                examples=["qaxis --mu 0.5", "qaxis --mu-min 0.4 --mu-max 2 --L 310.6", "qaxis --condition 3 --json"])
+    p.add_argument("--mu", type=number, metavar="MU", help="symmetric transmission bounds [MU, 1/MU], 0 < MU < 1 (eq. 15)")
+    p.add_argument("--transmission", type=number, metavar="MU", help="another name for --mu")
+    p.add_argument("--mu-min", type=number, metavar="A", help="lower transmission bound, 0 < A < 1, with --mu-max")
+    p.add_argument("--mu-max", type=number, metavar="B", help="upper transmission bound, B > 1, with --mu-min")
     p.add_argument("--manipulability", type=number, metavar="D", help="lower bound on the manipulability, 0 < D < 1 (eq. 10)")
     p.add_argument("--condition", type=number, metavar="K", help="upper bound on the condition number, K > 1 (eq. 12)")
-    p.add_argument("--transmission", type=number, metavar="MU", help="transmission factors in [MU, 1/MU], 0 < MU < 1 (eq. 15)")
-    p.add_argument("--mu-min", type=number, metavar="A", help="with --mu-max: transmission factors in [A, B], 0 < A < 1")
-    p.add_argument("--mu-max", type=number, metavar="B", help="with --mu-min: B > 1")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
     p.add_argument("--json", action="store_true")
-    p.set_defaults(run=run)
+    runs(p, run)

@@ -9,7 +9,7 @@ from ..errors import InputError
 from ..plotting.data import CAPTIONS
 from ..report import write_report
 from .figures import draw
-from .support import output_folder
+from .support import command, output_folder, runs
 
 
 def run(args: argparse.Namespace) -> None:
@@ -26,8 +26,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("report", help="the verification report (Markdown and HTML) from the claim record, with the figures")
+    p = command(sub, "report", "the verification report (Markdown and HTML) from the claim record, with the figures",
+                units="lengths in units of L (the paper's normalised manipulator, L = 1), as in the claim record",
+                examples=["report --out report", "report --out report --draft", "report --out report --no-figures"])
     p.add_argument("--out", required=True, help="output folder (report.md, report.html, figures/)")
     p.add_argument("--no-figures", action="store_true", help="do not draw the figures (no matplotlib needed)")
     p.add_argument("--draft", action="store_true", help="coarse, fast figures")
-    p.set_defaults(run=run)
+    runs(p, run)

@@ -7,6 +7,7 @@ import json
 from typing import Any
 
 from .. import claims
+from .support import command, runs
 
 
 def run(args: argparse.Namespace) -> None:
@@ -18,6 +19,8 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("verify", help="the claim record: every checked statement of the paper with its verdict")
+    p = command(sub, "verify", "the claim record: every checked statement of the paper with its verdict",
+                units="the claims' lengths are in units of L (the paper's normalised manipulator, L = 1)",
+                examples=["verify", "verify --json"])
     p.add_argument("--json", action="store_true", help="print the record as JSON")
-    p.set_defaults(run=run)
+    runs(p, run)

@@ -9,7 +9,7 @@ from typing import Any
 from .. import workspace
 from ..progress import bar
 from ..validate import in_interval, integer
-from .support import Parser, emit, number
+from .support import Parser, command, emit, number, runs
 
 
 def samples(text: str) -> int:
@@ -23,8 +23,8 @@ def samples(text: str) -> int:
 
 
 def run(args: argparse.Namespace) -> None:
-    mu_min = None if args.mu_min is None else in_interval("--mu-min", args.mu_min, 0.0, 1.0)
-    mu_max = None if args.mu_max is None else in_interval("--mu-max", args.mu_max, 1.0, math.inf)
+    mu_min = None if args.mu_min is None else in_interval("mu_min", args.mu_min, 0.0, 1.0)
+    mu_max = None if args.mu_max is None else in_interval("mu_max", args.mu_max, 1.0, math.inf)
     result = workspace.volume(mu_min, mu_max, args.method, args.samples, bar("volume", args.quiet))
     bounds = " and ".join(
         f"lambda {op} {value:g}" for op, value in ((">=", mu_min), ("<=", mu_max)) if value is not None
@@ -40,13 +40,16 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("workspace", help="volumes of the singularity-free and dextrous workspaces (Fig. 3, Table 2)")
+    p = command(sub, "workspace", "volumes of the singularity-free and dextrous workspaces (Fig. 3, Table 2)",
+                units="volumes as fractions (of the sphere |p| < L, or of V0): no length unit", examples=["workspace volume --mu-min 0.5 --mu-max 2"])
     inner = p.add_subparsers(dest="workspace_command", metavar="SUBCOMMAND", required=True, parser_class=Parser)
-    v = inner.add_parser("volume", help="V0 as a fraction of the sphere, or a dextrous region as a fraction of V0")
+    v = command(inner, "volume", "V0 as a fraction of the sphere, or a dextrous region as a fraction of V0",
+                units="volumes as fractions (of the sphere |p| < L, or of V0): no length unit",
+                examples=["workspace volume", "workspace volume --mu-min 0.5 --mu-max 2 --method set --samples 2048 --json"])
     v.add_argument("--mu-min", type=number, metavar="A", help="lower bound on the transmission factors, in (0, 1)")
     v.add_argument("--mu-max", type=number, metavar="B", help="upper bound on the transmission factors, > 1")
     v.add_argument("--method", choices=workspace.METHODS, default="rays", help="rays from p0 (the paper's, default) or the whole set")
     v.add_argument("--samples", type=samples, default=workspace.DEFAULT_SAMPLES, metavar="N", help="ray directions (default %(default)s)")
     v.add_argument("--json", action="store_true")
     v.add_argument("--quiet", action="store_true", help="no progress bar")
-    v.set_defaults(run=run)
+    runs(v, run)
