@@ -167,8 +167,8 @@ class _Pieces(NamedTuple):
 
     query: NDArray[np.int_]
     kind: NDArray[np.int_]  # row of PIECES
-    origin: Array  # (n, 3)
-    axes: Array  # (n, 2, 3)
+    origin: Array  # (3, n)
+    axes: Array  # (2, 3, n)
     lo: Array  # (n, 2)
     hi: Array  # (n, 2)
 
@@ -178,11 +178,11 @@ class _Pieces(NamedTuple):
 
     def points(self, piece: NDArray[np.int_], u: Array) -> Array:
         """Coordinates (3, n) of parameters u (n, 2) on the given pieces."""
-        x = self.origin[piece].T + u[:, 0] * self.axes[piece, 0].T
+        x = np.take(self.origin, piece, axis=1) + u[:, 0] * np.take(self.axes[0], piece, axis=1)
         faces = np.flatnonzero(_DIM[self.kind[piece]] == 2)
         if faces.size:
-            x[:, faces] += u[faces, 1] * self.axes[piece[faces], 1].T
-        return np.ascontiguousarray(x)
+            x[:, faces] += u[faces, 1] * np.take(self.axes[1], piece[faces], axis=1)
+        return np.asarray(x, dtype=float)
 
     @classmethod
     def of(cls, queries: Sequence[tuple[Box, str]]) -> _Pieces:
@@ -208,7 +208,7 @@ class _Pieces(NamedTuple):
         lo[:, 0] = np.where(curve, start, 0.0)
         hi[:, 0] = np.where(curve, np.maximum(start, stop), hi[:, 0])
         keep = ~empty
-        return cls(query[keep], kind[keep], origin[keep], axes[keep], lo[keep], hi[keep])
+        return cls(query[keep], kind[keep], np.ascontiguousarray(origin[keep].T), np.ascontiguousarray(np.moveaxis(axes[keep], 0, -1)), lo[keep], hi[keep])
 
 
 # ------------------------------------------------------------------------------------------- the search
@@ -321,6 +321,15 @@ def _refine(qs: _Queries, pieces: _Pieces, c: _Candidates, groups: int) -> None:
 
 def search(queries: Sequence[tuple[Box, str]]) -> list[tuple[Extreme, Extreme]]:
     """(minimum of the lower part, maximum of the upper part) of each query's index over its box, in order."""
+    order = sorted(range(len(queries)), key=lambda q: queries[q][0].coordinates)  # joint boxes together, Cartesian ones together
+    found = _search([queries[q] for q in order])
+    results: list[tuple[Extreme, Extreme]] = [found[0]] * len(queries) if queries else []
+    for q, result in zip(order, found):
+        results[q] = result
+    return results
+
+
+def _search(queries: Sequence[tuple[Box, str]]) -> list[tuple[Extreme, Extreme]]:
     if not queries:
         return []
     qs = _Queries.of(queries)
