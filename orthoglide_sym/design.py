@@ -190,18 +190,19 @@ class Design:
 
         Only the cube is designed to meet them (strategies 1 and 2); for the transmission factors the ranges
         are those reported, for the other indices they are searched here."""
-        regular = [s for s in self.strategies if s.mu_joint_space is not None or s.rho_sum_max is not None]
-        if self.spec.index == "transmission":
-            found = [s.mu_joint_space or s.mu_joint_space_constrained for s in regular]
-        else:
+        ranges = {s.strategy: s.mu_joint_space or s.mu_joint_space_constrained for s in self.strategies}
+        regular = [s for s in self.strategies if ranges[s.strategy] is not None]
+        if self.spec.index != "transmission":
             boxes = [Box(s.rho_min / s.L, s.rho_max / s.L, rho_sum_max=None if s.rho_sum_max is None else s.rho_sum_max / s.L) for s in regular]
-            found = [(low.value, high.value) for low, high in search([(b, self.spec.index) for b in boxes])]
+            found = search([(b, self.spec.index) for b in boxes])
+            ranges = {s.strategy: (low.value, high.value) for s, (low, high) in zip(regular, found)}
         excess = []
-        for s, (low, high) in zip(regular, found):  # type: ignore[misc]
+        for s in regular:
+            low, high = ranges[s.strategy] or (np.nan, np.nan)
             limit = s.rho_sum_max is not None
-            if self.spec.low is not None and not self.spec.holds(low, self.spec.high or high, SPEC_TOLERANCE):
+            if self.spec.low is not None and low < self.spec.low * (1 - SPEC_TOLERANCE):
                 excess.append(Excess(s.strategy, "low", low, self.spec.low, limit))
-            if self.spec.high is not None and not self.spec.holds(self.spec.low or low, high, SPEC_TOLERANCE):
+            if self.spec.high is not None and high > self.spec.high * (1 + SPEC_TOLERANCE):
                 excess.append(Excess(s.strategy, "high", high, self.spec.high, limit))
         return excess
 

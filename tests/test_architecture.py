@@ -18,6 +18,47 @@ def _imports(path: Path) -> set[str]:
     return names
 
 
+def _modules(path: Path) -> set[str]:
+    """Every module the file imports (at the top or inside a function), relative imports resolved."""
+    package = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+    package = package.removesuffix(".__init__") if path.name == "__init__.py" else package.rpartition(".")[0]
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            base = package.rsplit(".", node.level - 1)[0] if node.level else ""
+            module = ".".join(p for p in (base, node.module or "") if p)
+            names |= {module} | {f"{module}.{a.name}" for a in node.names}
+    return names
+
+
+RUNTIME = sorted((ROOT / "orthoglide_sym").rglob("*.py"))
+
+
+def _importers(prefix: str) -> set[str]:
+    """The runtime's files (relative to the package) importing `prefix` or a module under it."""
+    return {str(p.relative_to(ROOT / "orthoglide_sym")) for p in RUNTIME if any(m == prefix or m.startswith(prefix + ".") for m in _modules(p))}
+
+
+def test_the_command_line_imports_the_runtime_and_never_the_reverse():
+    """cli/ may import any part of the runtime; nothing else imports cli/ (but `python -m orthoglide_sym`)."""
+    assert _importers("orthoglide_sym.cli") - {f"cli/{p.name}" for p in (ROOT / "orthoglide_sym" / "cli").glob("*.py")} == {"__main__.py"}
+
+
+def test_each_optional_library_has_one_home():
+    """matplotlib in plotting/figures.py only, python-flint in certify/ only; pandas nowhere (the sweeps' records need none)."""
+    assert _importers("matplotlib") == {"plotting/figures.py"}
+    assert _importers("flint") and all(p.startswith("certify/") for p in _importers("flint"))
+    assert not _importers("pandas")
+
+
+def test_the_domain_modules_import_no_plotting():
+    """The figures draw the domain, not the reverse (the report, which embeds them, aside)."""
+    domain = {str(p.relative_to(ROOT / "orthoglide_sym")) for p in RUNTIME if p.parent == ROOT / "orthoglide_sym"}
+    assert not (_importers("orthoglide_sym.plotting") & domain) - {"report.py"}  # the report embeds the figures
+
+
 def test_runtime_imports_without_sympy():
     code = (
         "import sys, orthoglide_sym, orthoglide_sym.cli, pkgutil, importlib\n"

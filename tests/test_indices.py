@@ -103,6 +103,21 @@ def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):
     assert runtime.mu_max == pytest.approx(oracle.high.value, rel=1e-8)
 
 
+def test_global_indices_take_sequences_of_joint_limits_and_give_one_result_each_in_order():
+    lows, highs = np.array([0.2, 0.4472, 0.95, 0.4]), [1.1, 1.1785, 1.2, 1.3]
+    swept = indices.global_indices(lows, highs)
+    assert isinstance(swept, indices.Sweep) and list(swept) == [indices.global_indices(a, b) for a, b in zip(lows, highs)]
+    assert list(indices.global_indices(0.4472, [1.1, 1.2])) == [indices.global_indices(0.4472, b) for b in (1.1, 1.2)]
+    records = swept.to_records()
+    assert [r["mu_min"] for r in records] == [g.mu_min for g in swept] and records[3]["mu_max"] is None and records[3]["where_max_x"] is None
+    assert records[1]["where_max_z"] == swept[1].where_max[2] and all(r.keys() == records[0].keys() for r in records)
+    assert json.loads(swept.to_json()) == records
+    with pytest.raises(InputError, match="rho_min and rho_max must give the same number of values, or one: got 4 for rho_min, 2 for rho_max"):
+        indices.global_indices(lows, [1.1, 1.2])
+    with pytest.raises(InputError, match="rho_max must be at most 2 x L"):
+        indices.global_indices([0.5, 0.5], [1.1, 2.5])
+
+
 @pytest.mark.parametrize("lo, hi", [(0.4, SQRT_3_2), (0.4, 1.3), (0.9, 1.9)])
 def test_joint_limits_beyond_the_flat_singularity_are_reported_singular(lo, hi):
     result = indices.global_indices(lo, hi)

@@ -67,6 +67,20 @@ def test_cli_sensitivity_json(capsys):
     assert data["model"]["joints"] == "xyz" and np.round(data["mu_cube"][1], 2) == 2.42
 
 
+def test_cli_sensitivity_prints_every_length_in_mm_and_says_so(capsys):
+    """One unit: the offset, the design (L, joint limits, cube) and the points of the extremes, all in mm (found: L in mm next
+    to the cube's limits in units of L). With all joints offset the extremes sit at the cube's corners Q- and Q+."""
+    assert main(["sensitivity", "--offset", "5", "--cube", "150", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    design = sensitivity.prototype_design(150.0)
+    assert data["unit"] == "mm" and data["design"] == design.to_dict() and design.p_max - design.p_min == pytest.approx(150.0, rel=1e-12)
+    assert data["at_min"] == pytest.approx([design.p_min] * 3, rel=1e-9) and data["at_max"] == pytest.approx([design.p_max] * 3, rel=1e-9)
+    assert f"[{design.p_min:.1f}, {design.p_max:.1f}]^3 mm" in data["model"]["set"] and f"L = {design.L:.1f} mm" in data["model"]["controller"]
+    assert main(["sensitivity", "--offset", "5", "--cube", "150"]) == 0
+    text = capsys.readouterr().out
+    assert f"at the commanded point ({design.p_min:.5g}, {design.p_min:.5g}, {design.p_min:.5g}) mm" in text and "150 mm cube" in text
+
+
 @pytest.mark.parametrize(
     "argv, words",
     [
