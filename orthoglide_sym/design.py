@@ -35,13 +35,8 @@ BISECTION_STEPS = 40
 SPEC_TOLERANCE = 1e-9
 
 
-def meets(spec: Criterion, box: Box) -> bool:
-    """Does the whole box (W_rho or W_p) meet the specification?"""
-    return meets_all([(spec, box)])[0]
-
-
-def meets_all(pairs: Sequence[tuple[Criterion, Box]]) -> list[bool]:
-    """`meets` for many (specification, box) pairs, searched together."""
+def meets(pairs: Sequence[tuple[Criterion, Box]]) -> list[bool]:
+    """Does each whole box (W_rho or W_p) meet its specification? All searched together."""
     ranges = search([(box, spec.index) for spec, box in pairs])
     return [
         not (box.coordinates == "joint" and is_singular(box)) and spec.holds(low.value, high.value, SPEC_TOLERANCE)
@@ -111,15 +106,15 @@ def joint_space_limits_all(specs: Sequence[Criterion], qs: Sequence[QAxisLimits]
     """`joint_space_limits` of many specifications, each bisection step searched for all of them together."""
     top = 1.0 - 1e-9
     lo, hi = [q.rho_min for q in qs], [q.rho_max for q in qs]
-    todo = [i for i, ok in enumerate(meets_all([(s, Box(a, b)) for s, a, b in zip(specs, lo, hi)])) if not ok]
-    lower = [i for i, ok in zip(todo, meets_all([(specs[i], Box(top, hi[i])) for i in todo])) if not ok]
-    tops = bisect_all(lambda h: meets_all([(specs[i], Box(top, m)) for i, m in zip(lower, h)]), [hi[i] for i in lower], [1.0 + 1e-9] * len(lower))
+    todo = [i for i, ok in enumerate(meets([(s, Box(a, b)) for s, a, b in zip(specs, lo, hi)])) if not ok]
+    lower = [i for i, ok in zip(todo, meets([(specs[i], Box(top, hi[i])) for i in todo])) if not ok]
+    tops = bisect_all(lambda h: meets([(specs[i], Box(top, m)) for i, m in zip(lower, h)]), [hi[i] for i in lower], [1.0 + 1e-9] * len(lower))
     for i, h in zip(lower, tops):
         hi[i] = h
-    lows = bisect_all(lambda r: meets_all([(specs[i], Box(m, hi[i])) for i, m in zip(todo, r)]), [lo[i] for i in todo], [top] * len(todo))
+    lows = bisect_all(lambda r: meets([(specs[i], Box(m, hi[i])) for i, m in zip(todo, r)]), [lo[i] for i in todo], [top] * len(todo))
     for i, r in zip(todo, lows):
         lo[i] = r
-    for i, ok in zip(todo, meets_all([(specs[i], Box(lo[i], hi[i])) for i in todo])):
+    for i, ok in zip(todo, meets([(specs[i], Box(lo[i], hi[i])) for i in todo])):
         if not ok:
             raise InfeasibleDesignError(f"{specs[i].names or specs[i].index}: no joint limits found whose whole workspace meets {specs[i].describe()}")
     return list(zip(lo, hi))
