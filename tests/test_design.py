@@ -219,13 +219,13 @@ def test_design_command_sweeps_with_several_values(capsys):
 
 @pytest.mark.parametrize("cube, spec", [("200", ["--mu", "0.5"]), ("200", ["--mu", "0.2"]), ("0.2", ["--condition", "3"]),
                                         ("1e-3", ["--mu-min", "0.3", "--mu-max", "3"]), ("0.05", ["--mu", "0.1"]), ("99999", ["--mu", "0.5"]),
-                                        ("3e12", ["--manipulability", "0.3"])])
+                                        ("3e12", ["--manipulability", "0.3"]), ("5e-324", ["--mu", "0.5", "--strategy", "2"])])  # found: 10^-324 = 0
 def test_the_design_table_fits_100_columns_with_one_precision_a_column(capsys, cube, spec):
     assert main(["design", "--cube", cube, *spec]) == 0
     lines = capsys.readouterr().out.splitlines()
     assert max(map(len, lines)) <= 100
     head = next(i for i, line in enumerate(lines) if line.startswith("strategy"))
-    rows = [line.split() for line in lines[head + 1 : head + 4]]
+    rows = [line.split() for line in lines[head + 1 :][: lines[head + 1 :].index("") if "" in lines[head + 1 :] else None]]
     for column in range(1, 8):  # the lengths and C/drho: as many decimals in every row
         assert len({len(r[column].partition(".")[2]) for r in rows}) == 1, (column, rows)
 

@@ -34,21 +34,24 @@ def _range(values: tuple[float, float] | None) -> str:
 def table(d: Design) -> str:
     """Table 4's layout: one row a strategy, one precision a column (lengths to 4 significant digits of the cube)."""
     power = _scale(d.cube)
-    unit = 10.0**power
-    decimals = max(0, 3 - math.floor(math.log10(d.cube / unit)))
+    shown = 10.0 ** (math.log10(d.cube) - power)  # the cube as shown: lengths are shown as v / cube * shown (10^power may underflow)
+    decimals = max(0, 3 - math.floor(math.log10(shown) + 1e-12))
+
+    def length(v: float) -> str:
+        return f"{v / d.cube * shown:.{decimals}f}"
+
     head = ["strategy", "L", "rho_min", "rho_max", "drho", "C/drho", "p_min", "p_max", "mu(W_p)", "mu(W_rho)"]
     rows, notes = [], []
     for s in d.strategies:
         joint = _range(s.mu_joint_space)
         if s.rho_sum_max is not None:
             joint = _range(s.mu_joint_space_constrained) + " *"
-            notes += [f"* strategy {s.strategy}: W_rho* is W_rho cut by rho_x+rho_y+rho_z <= {s.rho_sum_max / unit:.{decimals}f} "
+            notes += [f"* strategy {s.strategy}: W_rho* is W_rho cut by rho_x+rho_y+rho_z <= {length(s.rho_sum_max)} "
                       "(the software limit of Section 6)", "  (W_rho itself holds the parallel singularity)"]
         elif s.joint_space_singular:
             notes.append(f"strategy {s.strategy}: W_rho holds the parallel singularity, and no limit on rho_x+rho_y+rho_z removes it")
         lengths = [s.L, s.rho_min, s.rho_max, s.delta_rho]
-        rows.append([str(s.strategy), *(f"{v / unit:.{decimals}f}" for v in lengths), f"{s.c_over_delta_rho:.4f}",
-                     *(f"{v / unit:.{decimals}f}" for v in (s.p_min, s.p_max)), _range(s.mu_cube), joint])
+        rows.append([str(s.strategy), *map(length, lengths), f"{s.c_over_delta_rho:.4f}", *map(length, (s.p_min, s.p_max)), _range(s.mu_cube), joint])
     notes += [_excess(e, d) for e in d.joint_space_excess()]
     widths = [max(len(r[i]) for r in [head, *rows]) for i in range(len(head))]
     where = "the cube's unit" if not power else f"the cube's unit times 1e{power:+d}"
