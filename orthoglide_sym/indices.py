@@ -22,7 +22,7 @@ from numpy.typing import NDArray
 from .errors import InputError
 from .extremes import Box, Extreme, extreme, search
 from .generated import critical_points as _cp
-from .sweeps import Scalar, Sweep, broadcast
+from .sweeps import Scalar, Sweep, broadcast, swept
 from .validate import label, length, real
 
 __all__ = ["global_indices", "check_joint_limits", "point_formula_indices", "GlobalIndices", "Sweep", "RHO_MIN_FLOOR"]
@@ -99,7 +99,6 @@ def global_indices(rho_min: Any, rho_max: Any, L: Any = 1.0) -> GlobalIndices | 
     rho_min and rho_max may be sequences (or 1-d arrays): then one GlobalIndices per pair, in order
     (a single value repeats), as a `Sweep` (`to_records()`: one flat row each).
     """
-    swept = any(not isinstance(v, (str, bytes)) and isinstance(v, (Sequence, np.ndarray)) and np.ndim(v) > 0 for v in (rho_min, rho_max))
     L = length("L", L)
     n, lists = broadcast({"rho_min": rho_min, "rho_max": rho_max})
     lows, highs = (lists.get(name, [value] * n) for name, value in (("rho_min", rho_min), ("rho_max", rho_max)))
@@ -107,7 +106,7 @@ def global_indices(rho_min: Any, rho_max: Any, L: Any = 1.0) -> GlobalIndices | 
     boxes = [Box(lo / L, hi / L) for lo, hi, _ in limits]
     found = search([(box, "transmission") for box in boxes])
     results = [_indices(lo, hi, L, is_singular(box), low, high) for (lo, hi, _), box, (low, high) in zip(limits, boxes, found)]
-    return Sweep(results) if swept else results[0]
+    return Sweep(results) if swept(rho_min) or swept(rho_max) else results[0]
 
 
 def _indices(lo: float, hi: float, L: float, singular: bool, low: Extreme, high: Extreme) -> GlobalIndices:

@@ -41,16 +41,21 @@ class Sweep(tuple[R, ...]):
         return json.dumps(self.to_records(), allow_nan=False)
 
 
+def swept(value: Any) -> bool:
+    """Is the argument a sequence (or an array of at least one dimension), not one value?"""
+    if isinstance(value, np.ndarray):
+        return value.ndim > 0
+    return isinstance(value, Sequence) and not isinstance(value, (str, bytes))
+
+
 def values(name: str, value: Any) -> list[Any]:
     """The values of a swept argument: a number (one value), or a non-empty 1-d sequence or array of them."""
-    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
+    if not swept(value):
         return [value]
     try:
         shape = np.shape(value)
     except ValueError:
         raise InputError(f"{label(name)} must be a number or a flat sequence of numbers") from None
-    if not shape:
-        return [value]
     if len(shape) != 1:
         raise InputError(f"{label(name)} must be a number or a flat sequence of numbers, got shape {shape}")
     if not shape[0]:

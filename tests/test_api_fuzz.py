@@ -107,6 +107,7 @@ def check_call(f, argument, value):
 @example(value=1e-309)  # qaxis_limits(transmission = 1e-309): 1/mu = inf, NaN in the message
 @example(value=[0.0625, 0.125])  # certify_transmission(mu_range): a series denominator holding 0 crashed arb division
 @example(value=[0.0078125, 0.03125])  # the same in 1 / mu^2
+@example(value=[0.5, []])  # global_indices(rho_min = a ragged list): numpy's ValueError escaped
 def test_hostile_argument(f, argument, value):
     check_call(f, argument, value)
 
