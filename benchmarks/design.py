@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -42,11 +43,12 @@ def timed(work: Callable[[], object], runs: int) -> tuple[float, float]:
 
 
 def yardstick(runs: int) -> float:
-    """Median wall time of `python -c "import numpy"`."""
+    """Median wall time of `python -c "import numpy"` (with the bytecode cache, as in benchmarks/startup.py)."""
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
     walls = []
     for _ in range(runs):
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "import numpy"], check=True)
+        subprocess.run([sys.executable, "-c", "import numpy"], check=True, env=env)
         walls.append(time.perf_counter() - start)
     return statistics.median(walls)
 

@@ -5,13 +5,16 @@ against `python -c "import numpy"` in the same run (median of several runs each;
 
 Each case is timed twice: wall time, and the CPU time of the process (user + system, from the kernel's
 account of children), which a machine shared with other work disturbs less; the two ratios agree on an
-idle machine.
+idle machine. The processes run with Python's bytecode cache, as an installed package has it: without
+PYTHONDONTWRITEBYTECODE, after one untimed run of each case that fills the cache (__pycache__/, ignored
+by git); with the variable set every run would compile the package's sources anew.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import statistics
 import subprocess
@@ -29,13 +32,17 @@ CASES = {
 }
 
 
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def timed(argv: list[str], runs: int) -> tuple[float, float]:
-    """(median wall time, median CPU time) of the process, in seconds."""
+    """(median wall time, median CPU time) of the process, in seconds, after one untimed run."""
+    subprocess.run(argv, check=True, capture_output=True, env=ENV)
     walls, cpus = [], []
     for _ in range(runs):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
-        subprocess.run(argv, check=True, capture_output=True)
+        subprocess.run(argv, check=True, capture_output=True, env=ENV)
         walls.append(time.perf_counter() - start)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)

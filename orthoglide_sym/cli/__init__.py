@@ -22,16 +22,13 @@ SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", 
 
 
 def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
-    """The parser; when argv names a subcommand only its module is imported (the others' stay stubs, never parsed)."""
+    """The parser; when argv names a subcommand, of it alone (only its module is imported)."""
     top = Parser(prog="orthoglide", description="Verified kinematics and design of the Orthoglide.")
     top.add_argument("--version", action="version", version=f"orthoglide-sym {__version__}")
     sub = top.add_subparsers(dest="command", required=True, parser_class=Parser)
     named = next((a for a in argv if not a.startswith("-")), None)
-    for name in SUBCOMMANDS:
-        if named in SUBCOMMANDS and name != named:
-            sub.add_parser(name)
-        else:
-            import_module(f"{__name__}.{name}").register(sub)
+    for name in [named] if named in SUBCOMMANDS else SUBCOMMANDS:
+        import_module(f"{__name__}.{name}").register(sub)
     return top
 
 
