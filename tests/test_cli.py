@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from orthoglide_sym.cli import main
+from orthoglide_sym.cli import SUBCOMMANDS, main
 
 
 def run(capsys, *argv):
@@ -67,7 +67,6 @@ def test_python_dash_m_runs_the_command():
     assert run.returncode == 0 and "p = (0, 0, 0)" in run.stdout
 
 
-SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures")
 # the examples of the help that write files or take long (report, figures, certify --record, the default volume)
 LONG = ("report", "figures", "--record", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n")
 
