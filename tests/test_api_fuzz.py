@@ -35,6 +35,7 @@ VALID_CALLS = {
     indices.check_joint_limits: dict(rho_min=0.6, rho_max=1.1, L=1.0),
     indices.point_formula_indices: dict(rho_min=0.6, rho_max=1.1),
     design.design: dict(cube=200.0, strategy=2, mu=0.5),
+    design.sweep: dict(cube=[100.0, 200.0], strategy=2, mu=[0.5, 0.6]),
     design.criterion: dict(mu_min=0.5, mu_max=2.0),
     constants.value: dict(name="mu_star"),
     constants.constants: dict(digits=10),
@@ -106,6 +107,7 @@ def check_call(f, argument, value):
 @example(value=1e-309)  # qaxis_limits(transmission = 1e-309): 1/mu = inf, NaN in the message
 @example(value=[0.0625, 0.125])  # certify_transmission(mu_range): a series denominator holding 0 crashed arb division
 @example(value=[0.0078125, 0.03125])  # the same in 1 / mu^2
+@example(value=[0.5, []])  # global_indices(rho_min = a ragged list): numpy's ValueError escaped
 def test_hostile_argument(f, argument, value):
     check_call(f, argument, value)
 
