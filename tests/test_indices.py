@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from orthoglide_sym.generated import global_indices as gi
 
 from orthoglide_sym import indices
 from orthoglide_sym.cli import main
@@ -66,6 +67,33 @@ def test_extremes_lie_on_the_boundary_of_w_rho(comparison):
         assert inner_low.value >= oracle.low.value - 1e-12 and inner_high.value <= oracle.high.value + 1e-12, (lo, hi)
 
 
+def _switch_regions():
+    """Joint limits across every switch of the minimiser (27) and of the maximiser (29).
+
+    (27): from S- to the edge family near rho_min = 0.1175 and from the edge family to Q- near 0.2397 (where
+    the printed rho_SR = 0.1093 and rho_RQ = 0.2240 are off, claim eq27), and from Q- to Q+ across phi_QQ (28);
+    (29): from R- to Q+ across phi_RQ (30). Each curve is crossed at a few points, 1e-3 on either side.
+    """
+    near_27 = [(lo, hi) for lo in (*np.linspace(0.112, 0.122, 6), *np.linspace(0.2394, 0.2400, 7)) for hi in (1.02, 1.12, 1.15, 1.22)]
+    qq = np.transpose(gi.qq_curve(np.linspace(0.02, 0.23, 5)))
+    rq = np.transpose(gi.rq_curve(np.linspace(-0.45, -0.05, 5)))
+    across = [(lo + d, hi) for lo, hi in qq for d in (-1e-3, 1e-3)] + [(lo, hi + d) for lo, hi in rq for d in (-1e-3, 1e-3)]
+    return near_27 + [(float(lo), float(hi)) for lo, hi in across if hi < SQRT_3_2]
+
+
+def test_runtime_indices_equal_a_dense_brute_force_across_the_switches_to_1e_9():
+    """The fast search refines every local extreme of its scans: near a switch two of them compete (found:
+    at rho_min = 0.2397 the best sample was the Q- vertex and an interior dip of the edge was missed by 2.7e-5)."""
+    grid = _switch_regions()
+    runtime = indices.global_indices([lo for lo, _ in grid], [hi for _, hi in grid])
+    assert len(runtime) == len(grid)
+    for (lo, hi), r in zip(grid, runtime):
+        oracle = bf.joint_box_extremes(lo, hi, resolution=24)
+        assert (r.rho_min, r.rho_max) == (lo, hi)
+        assert abs(r.mu_min - oracle.low.value) <= 1e-9, (lo, hi, r.mu_min, oracle.low.value)
+        assert abs(r.mu_max - oracle.high.value) <= 1e-9 * oracle.high.value, (lo, hi, r.mu_max, oracle.high.value)
+
+
 @settings(max_examples=15)
 @given(st.floats(0.02, 0.99), st.floats(1.005, 1.2245))
 def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):
@@ -73,6 +101,21 @@ def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):
     runtime = indices.global_indices(lo, hi)
     assert runtime.mu_min == pytest.approx(oracle.low.value, rel=1e-8)
     assert runtime.mu_max == pytest.approx(oracle.high.value, rel=1e-8)
+
+
+def test_global_indices_take_sequences_of_joint_limits_and_give_one_result_each_in_order():
+    lows, highs = np.array([0.2, 0.4472, 0.95, 0.4]), [1.1, 1.1785, 1.2, 1.3]
+    swept = indices.global_indices(lows, highs)
+    assert isinstance(swept, indices.Sweep) and list(swept) == [indices.global_indices(a, b) for a, b in zip(lows, highs)]
+    assert list(indices.global_indices(0.4472, [1.1, 1.2])) == [indices.global_indices(0.4472, b) for b in (1.1, 1.2)]
+    records = swept.to_records()
+    assert [r["mu_min"] for r in records] == [g.mu_min for g in swept] and records[3]["mu_max"] is None and records[3]["where_max_x"] is None
+    assert records[1]["where_max_z"] == swept[1].where_max[2] and all(r.keys() == records[0].keys() for r in records)
+    assert json.loads(swept.to_json()) == records
+    with pytest.raises(InputError, match="rho_min and rho_max must give the same number of values, or one: got 4 for rho_min, 2 for rho_max"):
+        indices.global_indices(lows, [1.1, 1.2])
+    with pytest.raises(InputError, match="rho_max must be at most 2 x L"):
+        indices.global_indices([0.5, 0.5], [1.1, 2.5])
 
 
 @pytest.mark.parametrize("lo, hi", [(0.4, SQRT_3_2), (0.4, 1.3), (0.9, 1.9)])
@@ -105,10 +148,10 @@ def test_critical_points_named_as_in_the_paper():
 @pytest.mark.parametrize(
     "lo, hi, words",
     [
-        (0, 1.1, "rho_min must be at least 1e-06 L"),
-        (5e-7, 1.1, "rho_min must be at least 1e-06 L"),
+        (0, 1.1, "rho_min must be at least 1e-06 x L"),
+        (5e-7, 1.1, "rho_min must be at least 1e-06 x L"),
         (0.5, 0.4, "smaller than rho_max"),
-        (0.5, 2.5, "at most 2L"),
+        (0.5, 2.5, "at most 2 x L = 2"),
         (1.1, 1.2, "contains the isotropic point"),
         (float("nan"), 1.1, "finite"),
     ],

@@ -10,7 +10,7 @@ from ..plotting.data import CAPTIONS
 from ..report import write_report
 from ..validate import show
 from .figures import draw, figures_module, files
-from .support import output_folder, print_paths
+from .support import command, output_folder, print_paths, runs
 
 PAGES = ("report.md", "report.html")
 """The files write_report writes into --out (the figures go to --out/figures/)."""
@@ -30,8 +30,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("report", help="the verification report (Markdown and HTML) from the claim record, with the figures")
+    p = command(sub, "report", "the verification report (Markdown and HTML) from the claim record, with the figures",
+                units="lengths in units of L (the paper's normalised manipulator, L = 1), as in the claim record",
+                examples=["report --out report", "report --out report --draft", "report --out report --no-figures"])
     p.add_argument("--out", required=True, help="output folder (report.md, report.html, figures/)")
     p.add_argument("--no-figures", action="store_true", help="do not draw the figures (no matplotlib needed)")
     p.add_argument("--draft", action="store_true", help="coarse, fast figures")
-    p.set_defaults(run=run)
+    runs(p, run)
