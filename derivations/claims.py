@@ -14,6 +14,8 @@ from dataclasses import asdict, dataclass
 import mpmath
 import sympy as sp
 
+from .typeset import Statement, parts, text  # text: the plain form of a statement, used by every derivation module
+
 CONFIRMED = "confirmed"
 ERRATUM = "erratum"
 DOMAIN_RESTRICTED = "domain-restricted"
@@ -40,8 +42,10 @@ class Claim:
     evidence: str
     corrected: str | None = None
     domain: str | None = None
-    paper_latex: str | None = None
-    derived_latex: str | None = None
+    # the statements typeset (`typeset.parts`): text and formulas (LaTeX, MathML) in reading order; None for prose
+    paper_math: list[dict[str, str]] | None = None
+    derived_math: list[dict[str, str]] | None = None
+    corrected_math: list[dict[str, str]] | None = None
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
@@ -53,19 +57,8 @@ class Claim:
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
 
-    def as_dict(self) -> dict[str, str | None]:
+    def as_dict(self) -> dict[str, object]:
         return asdict(self)
-
-
-def text(expr: object) -> str:
-    """Plain-text form of a SymPy object, for the record."""
-    if isinstance(expr, str):
-        return expr
-    return sp.sstr(expr, order="lex")
-
-
-def latex(expr: object) -> str | None:
-    return None if isinstance(expr, str) else sp.latex(expr)
 
 
 @dataclass(frozen=True)
@@ -161,8 +154,9 @@ def compare(
         verdict=CONFIRMED if check.equal else ERRATUM,
         evidence=f"{derivation}; {check.evidence}",
         corrected=None if check.equal else text(derived),
-        paper_latex=latex(paper),
-        derived_latex=latex(derived),
+        paper_math=parts(paper),
+        derived_math=parts(derived),
+        corrected_math=None if check.equal else parts(derived),
     )
 
 
@@ -170,14 +164,14 @@ def verdict_from(
     id: str,
     section: str,
     title: str,
-    paper: str | sp.Basic,
-    derived: str | sp.Basic,
+    paper: Statement,
+    derived: Statement,
     *,
     holds: bool,
     method: str,
     evidence: str,
     holds_on: str | None = None,
-    corrected: str | None = None,
+    corrected: Statement | None = None,
 ) -> Claim:
     """Claim for a statement checked by a computation done by the caller.
 
@@ -190,7 +184,7 @@ def verdict_from(
         verdict = CONFIRMED
     elif holds_on:
         verdict = DOMAIN_RESTRICTED
-    elif corrected:
+    elif corrected is not None and text(corrected):
         verdict = ERRATUM
     else:
         verdict = NOT_REPRODUCED
@@ -203,10 +197,11 @@ def verdict_from(
         method=method,
         verdict=verdict,
         evidence=evidence,
-        corrected=None if holds else corrected,
+        corrected=None if holds or corrected is None else text(corrected) or None,
         domain=None if holds else holds_on,
-        paper_latex=latex(paper),
-        derived_latex=latex(derived),
+        paper_math=parts(paper),
+        derived_math=parts(derived),
+        corrected_math=None if holds or corrected is None else parts(corrected),
     )
 
 

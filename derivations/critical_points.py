@@ -19,6 +19,7 @@ from . import jacobian, kinematics, printed
 from .claims import Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, chi, constraint_equations
+from .typeset import Prose
 
 SECTION = "5.1"
 a = sp.Symbol("a", real=True)  # the Cartesian coordinate of the point
@@ -156,10 +157,8 @@ def _range_claim(id: str, eq: str, kind: str, printed_value: sp.Expr, printed_ra
         f"1 - rho_1^{power} = {text(below_one)} >= 0 for every r; rho^{power} - r^{power} = {text(above_limit)}",
         holds=plus_holds and minus_holds,
         method="symbolic",
-        corrected=(
-            f"{kind}+: rho_1 in [{text(low)}, 1) for rho_max in (1, sqrt(3/2)]: always below 1, so below rho_max; "
-            f"{kind}-: rho_2 in (rho_min, 1)"
-        ),
+        corrected=Prose(f"{kind}+: rho_1 in [", low, f", 1) for rho_max in (1, sqrt(3/2)]: always below 1, so below rho_max; "
+                   f"{kind}-: rho_2 in (rho_min, 1)"),
         evidence=(
             f"1 - rho_1^{power} = {text(below_one)} is a square (>= 0): the remaining joint never exceeds 1, "
             f"so the printed {kind}+ range {printed_ranges[kind + '+']} is empty; at rho_max = sqrt(3/2) it is {text(low)}. "
@@ -178,11 +177,11 @@ def _gram_claims(id: str, eq: str, kind: str, printed_matrix: sp.Matrix, label: 
     if as_labelled.equal:
         corrected, note = None, "equals J^-T J^-1 = (J J^T)^-1 as labelled"
     elif as_other.equal:
-        corrected = f"(J J^T)^-1 = J^-T J^-1 = {text(labelled)}; the printed matrix is J^-1 J^-T = (J^T J)^-1"
+        corrected = Prose("(J J^T)^-1 = J^-T J^-1 = ", labelled, "; the printed matrix is J^-1 J^-T = (J^T J)^-1")
         note = "the printed matrix is J^-1 J^-T = (J^T J)^-1, not (J J^T)^-1 = J^-T J^-1 as labelled (same eigenvalues)"
     else:
         wrong = [f"entry {divmod(k, 3)}: printed {text(e)}" for k, e in enumerate(printed_matrix) if sp.simplify(e - labelled[k]) != 0]
-        corrected = f"(J J^T)^-1 = J^-T J^-1 = {text(labelled)}"
+        corrected = Prose("(J J^T)^-1 = J^-T J^-1 = ", labelled)
         note = "neither product; mismatching entries vs J^-T J^-1: " + "; ".join(wrong)
     yield verdict_from(
         id,
@@ -220,7 +219,7 @@ def _spectrum_claims(id: str, eq: str, kind: str, printed_charpoly: sp.Expr, pri
         holds=all(c.equal for c in checks),
         method="symbolic" if all(c.method == "symbolic" for c in checks) else "numeric",
         evidence="each printed lambda^2 is a root of the derived characteristic polynomial: " + "; ".join(c.evidence for c in checks),
-        corrected="singular values: " + text(singular_values_in_chi(kind)),
+        corrected=Prose("singular values: ", sp.Tuple(*singular_values_in_chi(kind))),
     )
 
 

@@ -22,6 +22,7 @@ from . import jacobian, kinematics, printed
 from .claims import Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, bar, chi, constraint_equations, px, py, pz, rx, ry, rz
+from .typeset import Prose
 
 SECTION_W, SECTION_COND, SECTION_LAMBDA = "4.1", "4.2", "4.3"
 Delta, delta, lam, phi = printed.Delta, printed.delta, printed.lam, printed.phi
@@ -283,8 +284,8 @@ def _eq9() -> Claim:
             f"(where rho_x = 0). On the Q-axis 1 - det J^-1 = {text(excess)} > 0 for chi in (-1/2, 1) except chi = 0 "
             "(sympy.solve_univariate_inequality), so the claim holds there"
         ),
-        corrected=f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
-        f"(= 1 on the coordinate axes, {text(1 + quadratic)} + O(|p|^3) near p0)",
+        corrected=Prose(f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
+                   "(= 1 on the coordinate axes, ", 1 + quadratic, " + O(|p|^3) near p0)"),
     )
 
 

@@ -21,6 +21,7 @@ from . import jacobian, numeric, printed
 from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, chi
+from .typeset import Prose
 
 SECTION = "5.2"
 r, mu = printed.r, printed.mu
@@ -388,7 +389,7 @@ def _neighbourhood_claims() -> Iterator[Claim]:
             derived,
             holds=same.equal,
             method=same.method if same.equal else negated.method,
-            corrected=f"{name} = {text(derived)} = -(printed form)" if negated.equal else f"{name} = {text(derived)}",
+            corrected=Prose(sp.Symbol(name), " = ", derived, " = -(printed form)" if negated.equal else ""),
             evidence=(
                 "root of rho(chi)^2 = rho^2 through chi = 0 at rho = 1, regularised by the conjugate; "
                 f"printed vs derived: {same.evidence}; printed vs minus derived: {negated.evidence}. "

@@ -9,6 +9,18 @@ from importlib import resources
 from typing import Any
 
 VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending")
+STATEMENTS = ("paper", "derived", "corrected")  # the fields with a typeset form, `<field>_math`
+
+
+class Claims(list[dict[str, Any]]):
+    """Claims of the record (each a dict as in claims.json); Jupyter shows them as a table."""
+
+    def _repr_html_(self) -> str:
+        from .render import table_html
+
+        counts = ", ".join(f"{n} {v}" for v, n in summary(self).items() if n)
+        rows = ([c["id"], c["section"], c["verdict"], c["method"], c["title"]] for c in self)
+        return table_html(f"{len(self)} claims: {counts}", ("id", "section", "verdict", "method", "title"), rows)
 
 
 @cache
@@ -19,13 +31,31 @@ def record() -> dict[str, Any]:
     return data
 
 
-def claims() -> list[dict[str, Any]]:
-    return list(record()["claims"])
+def claims() -> Claims:
+    return Claims(record()["claims"])
+
+
+def verdicts(entries: list[dict[str, Any]]) -> tuple[str, ...]:
+    """VERDICTS, then any other verdict the entries hold (in order of appearance)."""
+    return VERDICTS + tuple(dict.fromkeys(c["verdict"] for c in entries if c["verdict"] not in VERDICTS))
 
 
 def summary(entries: list[dict[str, Any]]) -> dict[str, int]:
     counts = Counter(c["verdict"] for c in entries)
-    return {v: counts.get(v, 0) for v in VERDICTS}
+    return {v: counts.get(v, 0) for v in verdicts(entries)}
+
+
+def latex(claim: dict[str, Any], statement: str) -> str | None:
+    """The statement ("paper", "derived" or "corrected") of a claim as math-mode LaTeX, prose in \\text{}; None for prose only.
+
+    For a notebook: IPython.display.Math(latex(c, "derived")).
+    """
+    if statement not in STATEMENTS:
+        raise ValueError(f"statement must be one of {', '.join(STATEMENTS)}, got {statement!r}")
+    parts = claim.get(f"{statement}_math")
+    if not parts:
+        return None
+    return "".join(p["latex"] if "latex" in p else "\\text{" + p["text"] + "}" for p in parts)
 
 
 def table(entries: list[dict[str, Any]]) -> str:

@@ -7,7 +7,7 @@ import sys
 
 import pytest
 
-from orthoglide_sym import claims, coverage
+from orthoglide_sym import claims, coverage, render, report
 from orthoglide_sym.cli import main
 from orthoglide_sym.plotting.data import CAPTIONS
 
@@ -41,27 +41,52 @@ def test_pending_claims_give_a_reason_and_errata_their_correction():
 def test_table3_rows_follow_from_the_geometry():
     table3 = next(c for c in claims.claims() if c["id"] == "table3")
     assert table3["verdict"] == "confirmed" and "0.4472, 1.1785, -0.3884, 0.1785" in table3["evidence"]
-    assert table3["paper_latex"].startswith("\\left[\\begin{matrix}\\rho_{Q-}")
+    assert claims.latex(table3, "paper").startswith("\\left[\\begin{matrix}\\rho_{Q-}")
+
+
+def test_symbols_are_typeset_as_the_paper_writes_them():
+    eq5 = next(c for c in claims.claims() if c["id"] == "eq5")
+    latex = claims.latex(eq5, "derived")
+    assert "p_{y}" in latex and "\\rho_{x}" in latex and not re.search(r"\b(px|py|rx)\b", latex)
+    mathml = eq5["derived_math"][0]["mathml"]
+    assert mathml.startswith("<math>") and "<msub><mi>ρ</mi><mi>x</mi></msub>" in mathml and "<mi>rx</mi>" not in mathml
+    assert "mfenced" not in mathml and "&" not in mathml  # MathML Core, characters rather than named entities
+
+
+def test_corrected_forms_are_typeset():
+    record = {c["id"]: c for c in claims.claims()}
+    assert [p.keys() for p in record["eq10-roots"]["corrected_math"]] == [{"latex", "mathml"}]  # a formula
+    mixed = record["eq21"]["corrected_math"]  # prose, then the matrix
+    assert "text" in mixed[0] and "\\begin{matrix}" in mixed[1]["latex"] and "<mtable>" in mixed[1]["mathml"]
+    assert claims.latex(record["eq21"], "corrected").startswith("\\text{(J J^T)^-1")
+    for c in record.values():
+        if c["corrected"] and "Matrix(" in c["corrected"]:
+            assert c["corrected_math"], c["id"]  # no SymPy str shown as the corrected form
 
 
 class _Checker(html.parser.HTMLParser):
-    """Collects the rows' classes and the images; fails on unbalanced table markup."""
+    """Collects the images; fails on unbalanced markup (every element but the void ones is closed, in order)."""
+
+    VOID = {"meta", "img", "br", "hr", "link", "input"}
 
     def __init__(self):
         super().__init__()
-        self.rows, self.images, self.open = [], [], []
+        self.images, self.open = [], []
 
     def handle_starttag(self, tag, attrs):
-        if tag in ("table", "tr", "td"):
+        if tag not in self.VOID:
             self.open.append(tag)
-        if tag == "tr":
-            self.rows.append(dict(attrs).get("class"))
         if tag == "img":
             self.images.append(dict(attrs)["src"])
 
     def handle_endtag(self, tag):
-        if tag in ("table", "tr", "td"):
-            assert self.open.pop() == tag
+        assert self.open.pop() == tag
+
+
+def _anchors_and_links(page):
+    ids = re.findall(r'\bid="([^"]+)"', page)
+    links = re.findall(r'href="#([^"]+)"', page)
+    return ids, links
 
 
 def run(capsys, *argv):
@@ -70,28 +95,46 @@ def run(capsys, *argv):
     return code, out, err
 
 
-def test_report_without_figures_has_summary_errata_and_one_row_per_claim(tmp_path, capsys):
+def test_report_without_figures_has_summary_errata_and_one_entry_per_claim(tmp_path, capsys):
     code, out, _ = run(capsys, "report", "--out", str(tmp_path), "--no-figures")
     assert code == 0 and out.split() == [str(tmp_path / "report.md"), str(tmp_path / "report.html")]
     entries = claims.claims()
     counts = claims.summary(entries)
     md = (tmp_path / "report.md").read_text(encoding="utf-8")
     for verdict, n in counts.items():
-        assert f"| {verdict} | {n} |" in md
-    errata = md.split("## Errata")[1].split("## Claims")[0]
-    assert errata.count("### ") == counts["erratum"]
+        assert f"| **{verdict}** | {n} |" in md
+    errata = md.split('<a id="errata">')[1].split('<a id="claims">')[0]
+    assert errata.count("#### ") == counts["erratum"]
     for c in entries:
-        assert f"\n| {c['id']} | " in md
+        assert f'<a id="{c["id"]}"></a>' in md and f"#### {c['id']}: " in md
         if c["verdict"] == "erratum":
-            assert f"### {c['id']}: " in errata
-    assert "| none |" not in md.split("## Errata")[0]  # every paper item has a claim
-    assert "table2" in md.split("## Errata")[0]  # Table 2 appears in the coverage index
+            assert f'<a id="erratum-{c["id"]}"></a>' in errata
+    coverage_part = md.split('<a id="coverage">')[1].split('<a id="errata">')[0]
+    assert "| none |" not in coverage_part and "[table2](#table2)" in coverage_part  # every item has a claim, linked
+    assert "```math" in md and "$`" in md and "<details><summary>evidence</summary>" in md
     page = (tmp_path / "report.html").read_text(encoding="utf-8")
     checker = _Checker()
     checker.feed(page)
     assert checker.open == [] and checker.images == []
-    assert all(checker.rows.count(v) == n + 1 for v, n in counts.items())  # the claim rows and the summary row
-    assert "\\(\\left[\\begin{matrix}1 &amp; \\frac{py}{px - rx}" in page  # eq. (5) as LaTeX, HTML-escaped
+    ids, links = _anchors_and_links(page)
+    assert len(ids) == len(set(ids)) and set(links) <= set(ids)  # every link of the page resolves
+    assert {c["id"] for c in entries} <= set(ids) and {f"erratum-{c['id']}" for c in entries if c["verdict"] == "erratum"} <= set(ids)
+    assert page.count("<details>") == len(entries) + counts["erratum"]  # evidence collapsed, in the claims and the errata
+    assert "<script" not in page and not re.search(r'(src|href)="(?!data:|#|figures/)', page)  # nothing to fetch
+    assert "\\begin" not in page and "\\left" not in page  # MathML, not LaTeX
+    math = sum(len([p for p in c[f"{s}_math"] or [] if "mathml" in p]) for c in entries for s in ("paper", "derived"))
+    assert page.count("<math>") >= math > 50
+
+
+def test_every_verdict_and_method_of_the_record_is_rendered(monkeypatch):
+    """A verdict or method the report has not seen before is shown like the others, counted in the summary."""
+    new = dict(claims.claims()[0], id="eq1-definition", verdict="definition", method="definition", title="A new kind of claim")
+    monkeypatch.setattr(claims, "claims", lambda: claims.Claims([*claims.record()["claims"], new]))
+    doc = report.document()
+    md, page = render.markdown(doc), render.html(doc)
+    assert "| **definition** | 1 |" in md and '<a id="eq1-definition"></a>' in md and "**definition** (definition)" in md
+    badge = f'<span class="badge" style="--tone: {render.OTHER_TONE}">definition</span>'
+    assert page.count(badge) == 2 and '<span class="method">definition</span>' in page  # in the summary and in the claim
 
 
 def test_report_embeds_every_figure(tmp_path, capsys):
@@ -102,7 +145,7 @@ def test_report_embeds_every_figure(tmp_path, capsys):
     assert all(p.read_bytes()[:4] == b"\x89PNG" if p.suffix == ".png" else p.read_bytes().startswith(b"<?xml") for p in files)
     checker = _Checker()
     checker.feed((tmp_path / "report.html").read_text(encoding="utf-8"))
-    assert len(checker.images) == len(CAPTIONS) and all(s.startswith("data:image/png;base64,iVBOR") for s in checker.images)
+    assert len(checker.images) == len(CAPTIONS) and all(s.startswith("data:image/svg+xml;base64,PD94bWwg") for s in checker.images)
     md = (tmp_path / "report.md").read_text(encoding="utf-8")
     assert all(f"](figures/{n}.png)" in md for n in CAPTIONS)
 
