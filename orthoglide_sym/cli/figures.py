@@ -9,6 +9,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
+from ..progress import bar
 from .support import output_folder
 
 
@@ -22,11 +23,11 @@ def _figures() -> ModuleType:
     return figures
 
 
-def draw(folder: Path, only: str | None, draft: bool) -> list[Path]:
-    """Draw the figures (or only `only`) into `folder`; the paths written."""
+def draw(folder: Path, only: str | None, draft: bool, label: str = "figures") -> list[Path]:
+    """Draw the figures (or only `only`) into `folder`, with a progress bar on a terminal; the paths written."""
     figures = _figures()
     try:
-        written: list[Path] = figures.write_figures(folder, only, figures.DRAFT if draft else figures.FINE)
+        written: list[Path] = figures.write_figures(folder, only, draft, progress=bar(label, quiet=False))
         return written
     except OSError as exc:
         raise InputError(f"--out: cannot write to {str(folder)!r}: {exc.strerror}") from None

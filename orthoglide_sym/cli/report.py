@@ -16,7 +16,7 @@ def run(args: argparse.Namespace) -> None:
     out = output_folder("--out", args.out)
     names: list[str] = []
     if not args.no_figures:
-        names = sorted({p.stem for p in draw(output_folder("--out", args.out, "figures"), None, args.draft)}, key=list(CAPTIONS).index)
+        names = sorted({p.stem for p in draw(output_folder("--out", args.out, "figures"), None, args.draft, "report")}, key=list(CAPTIONS).index)
     try:
         paths = write_report(out, names)
     except OSError as exc:

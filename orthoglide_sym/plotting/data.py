@@ -8,13 +8,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import partial
+from functools import cache, partial
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..constants import value
-from ..design import SPEC_TOLERANCE, bisect_monotone
+from ..design import SPEC_TOLERANCE
 from ..extremes import Box, extreme
 from ..generated import dexterity as _dex
 from ..generated import global_indices as _gi
@@ -27,38 +27,52 @@ Array = NDArray[np.float64]
 SQRT_3_2 = float(np.sqrt(1.5))
 # the paper's figures, in its order, with the captions of the report
 CAPTIONS = {
-    "fig3": "Fig. 3: the singularity-free workspace W0, two plane sections",
+    "fig3": "Fig. 3: the singularity-free workspace W₀, two plane sections through the Q-axis",
     "fig5": "Fig. 5: joint limits from the manipulability along the Q-axis",
     "fig6": "Fig. 6: joint limits from the condition number along the Q-axis",
     "fig7": "Fig. 7: joint limits from the transmission factors along the Q-axis",
-    "fig9a": "Fig. 9a: mu_min over the joint-limit rectangle, regions and symmetric designs",
-    "fig9b": "Fig. 9b: mu_max over the joint-limit rectangle, regions and symmetric designs",
-    "fig10": "Fig. 10: joint limits for one-sided bounds",
-    "fig11a": "Fig. 11a: symmetric bounds on the rho_min x rho_max plane",
-    "fig11b": "Fig. 11b: joint limits against mu for symmetric bounds",
+    "fig9a": "Fig. 9a: μ_min over the joint-limit rectangle, its regions and the symmetric designs",
+    "fig9b": "Fig. 9b: μ_max over the joint-limit rectangle, its regions and the symmetric designs",
+    "fig10": "Fig. 10: joint limits for one-sided bounds on the transmission factors",
+    "fig11a": "Fig. 11a: symmetric bounds [μ, 1/μ] on the (ρ_min, ρ_max) plane",
+    "fig11b": "Fig. 11b: joint limits against μ for symmetric bounds",
 }
 EDGE = 1e-3  # distance kept from the singular ends of the Q-axis and of the joint-limit rectangle
 EXACT_TOLERANCE = 1e-6  # point formula vs exact search: 'off' beyond this (claim eq27)
+# From here up the point formula (27) gives the exact mu_min (the tests check it on the figures' grids against the
+# search); below it mu_min is searched over W_rho. The exact minimum leaves the edge through R- for Q- at
+# `point_formula_switch()`, a little above the paper's rho_RQ, where the point values of R- and Q- cross.
+POINT_FORMULA_EXACT_FROM = 0.3
 
 
 # ---------------------------------------------------------------------------- Fig. 3
 
 
+def workspace_margin(p: Array) -> Array:
+    """A continuous margin of W0 at points p (..., 3) of the unit manipulator: positive inside W0, zero on its border.
+
+    W0 is the part of the ball |p| < L on the isotropic side (mode m = -1) of the flat singularity (Section 3.1):
+    the margin is the smaller of 1 - |p|^2 and minus the numerator of det J^-1 (eq. 6), whose sign is the mode,
+    with the joint values of branch (+,+,+), eq. (3). Outside the cylinders C_L only the first term counts.
+    """
+    ball = 1.0 - np.sum(p**2, axis=-1)
+    with np.errstate(invalid="ignore"):
+        rho = _gk.inverse_kinematics(*np.moveaxis(p, -1, 0), 1.0, 1, 1, 1)
+        numerator = _gj.parallel_singularity_numerator(*np.moveaxis(p, -1, 0), *rho)  # eq. (6)
+    return np.asarray(np.fmin(ball, -numerator), dtype=float)
+
+
 def in_singularity_free_workspace(p: Array) -> NDArray[np.bool_]:
-    """Is each point p (..., 3) of the unit manipulator in W0: inside the sphere S_L and on the isotropic
-    side (m = -1) of the flat singularity (Section 3.1)? The joint values are those of branch (+,+,+), eq. (3)."""
-    inside = np.sum(p**2, axis=-1) < 1.0
-    q = np.where(inside[..., None], p, 0.0)
-    rho = _gk.inverse_kinematics(*np.moveaxis(q, -1, 0), 1.0, 1, 1, 1)
-    numerator = _gj.parallel_singularity_numerator(*np.moveaxis(q, -1, 0), *rho)  # eq. (6): sign is the mode m
-    return np.asarray(inside & (numerator < 0), dtype=bool)
+    """Is each point p (..., 3) of the unit manipulator in W0 (`workspace_margin` > 0)?"""
+    return np.asarray(workspace_margin(p) > 0, dtype=bool)
 
 
 @dataclass(frozen=True)
 class WorkspaceSlice:
-    """W0 on a plane through the Q-axis spanned by the unit vectors u, v: mask[i, j] at s[j] u + t[i] v.
+    """W0 on a plane through the Q-axis spanned by the unit vectors u, v: margin[i, j] at s[j] u + t[i] v.
 
-    `points` are Table 1's P1, O, P2 in the plane's coordinates (s, t).
+    `margin` is `workspace_margin` (W0 where it is positive; its zero contour is the border); `points`
+    are Table 1's P1, O, P2 in the plane's coordinates (s, t).
     """
 
     name: str
@@ -66,22 +80,26 @@ class WorkspaceSlice:
     v: tuple[float, float, float]
     s: Array
     t: Array
-    mask: NDArray[np.bool_]
+    margin: Array
     points: dict[str, tuple[float, float]]
+
+    @property
+    def mask(self) -> NDArray[np.bool_]:
+        return np.asarray(self.margin > 0, dtype=bool)
 
 
 def fig3_slices(n: int = 201) -> list[WorkspaceSlice]:
     """Fig. 3 as two plane sections of W0 through the Q-axis: with the z-axis (x = y), and with (1, -1, 0)."""
     s = np.linspace(-1.0, 1.0, n)
-    planes = [("plane x = y (the Q-axis and z)", (2**-0.5, 2**-0.5, 0.0), (0.0, 0.0, 1.0)),
-              ("plane of the Q-axis and (1, -1, 0)", (3**-0.5,) * 3, (2**-0.5, -(2**-0.5), 0.0))]
+    planes = [("plane x = y", (2**-0.5, 2**-0.5, 0.0), (0.0, 0.0, 1.0)),
+              ("plane of the Q-axis and (1, −1, 0)", (3**-0.5,) * 3, (2**-0.5, -(2**-0.5), 0.0))]
     table1 = {"P1": -(3**-0.5), "O": 0.0, "P2": 6**-0.5}  # Q-axis coordinate p of p = (p, p, p)
     slices = []
     for name, u, v in planes:
         a, b = np.meshgrid(s, s)
         p = a[..., None] * np.array(u) + b[..., None] * np.array(v)
         points = {k: (float(np.dot((q,) * 3, u)), float(np.dot((q,) * 3, v))) for k, q in table1.items()}
-        slices.append(WorkspaceSlice(name, u, v, s, s, in_singularity_free_workspace(p), points))
+        slices.append(WorkspaceSlice(name, u, v, s, s, workspace_margin(p), points))
     return slices
 
 
@@ -142,42 +160,81 @@ def symmetric_lines(n: int = 200) -> dict[str, tuple[Array, Array, Array]]:
 
 
 @dataclass(frozen=True)
-class ContourData:
-    """Fig. 9: mu_min and mu_max over the joint-limit rectangle, mu[i, j] at (rho_min[j], rho_max[i]).
+class Grid:
+    """Values on a rectangular grid of joint limits: z[i, j] at (rho_min[j], rho_max[i])."""
 
-    `mu_min`, `mu_max` are exact: the point formulas (27), (29) where they are exact (mu_max everywhere,
-    mu_min for rho_min >= rho_RQ) and the search over W_rho (`extremes`) for mu_min below rho_RQ;
-    `off` marks where the paper's point formula for mu_min misses the exact value (claim eq27).
-    `boundaries` are the region borders rho_SR, rho_RQ, phi_QQ, phi_RQ as (rho_min, rho_max) curves.
+    rho_min: Array
+    rho_max: Array
+    z: Array
+
+
+@dataclass(frozen=True)
+class ContourData:
+    """Fig. 9: mu_min and mu_max over the joint-limit rectangle ]0, 1[ x ]1, sqrt(3/2)[.
+
+    Every value is exact. `mu_max` (the point formula (29), exact everywhere) and `mu_min` from
+    POINT_FORMULA_EXACT_FROM up (the point formula (27), exact there) are closed forms, on a fine grid;
+    `mu_min` is NaN below, where `searched` holds it on a coarser grid, each point a search over W_rho
+    (`extremes`), up to that column and with a column at `point_formula_switch()`. `overestimate` (on the
+    coarse grid) is the point formula for mu_min minus the exact value, less EXACT_TOLERANCE: a continuous
+    margin, positive where the paper's point formula misses (claim eq27). `boundaries` are the region borders
+    rho_SR, rho_RQ, phi_QQ, phi_RQ as (rho_min, rho_max) curves.
     """
 
     rho_min: Array
     rho_max: Array
     mu_min: Array
     mu_max: Array
-    mu_min_points: Array
-    off: NDArray[np.bool_]
+    searched: Grid
+    overestimate: Grid
     boundaries: dict[str, tuple[Array, Array]]
+
+    @property
+    def off(self) -> NDArray[np.bool_]:
+        """Where the point formula for mu_min is off the exact value (on the coarse grid)."""
+        return np.asarray(self.overestimate.z > 0, dtype=bool)
 
 
 def exact_mu_min(rho_min: float, rho_max: float) -> float:
-    """mu_min over W_rho: the point formula (27) from rho_RQ up, where it is exact, the search below it (claim eq27)."""
-    if rho_min >= float(value("rho_RQ")):
+    """mu_min over W_rho: the point formula (27) from POINT_FORMULA_EXACT_FROM up, the search below it (claim eq27)."""
+    if rho_min >= POINT_FORMULA_EXACT_FROM:
         return float(point_formula_indices(rho_min, rho_max)[0])
     return extreme(Box(rho_min, rho_max), "transmission", "min").value
 
 
-def fig9_contours(n_min: int = 41, n_max: int = 31) -> ContourData:
-    """Fig. 9a/b on an n_max x n_min grid of (rho_min, rho_max) in ]0, 1[ x ]1, sqrt(3/2)[."""
-    lo = np.linspace(0.02, 1.0 - 0.02, n_min)
-    hi = np.linspace(1.0 + 0.01, SQRT_3_2 - 0.01, n_max)
-    grid_lo, grid_hi = np.meshgrid(lo, hi)
-    points_min, points_max = point_formula_indices(grid_lo, grid_hi)
-    exact_min = np.vectorize(exact_mu_min)(grid_lo, grid_hi)
-    off = np.abs(points_min - exact_min) > EXACT_TOLERANCE
+def _point_formula_excess(rho_min: float, rho_max: float) -> float:
+    """The point formula's mu_min minus the searched one, less half the tolerance: negative where the formula is off."""
+    searched = extreme(Box(rho_min, rho_max), "transmission", "min").value
+    return searched - float(point_formula_indices(rho_min, rho_max)[0]) + EXACT_TOLERANCE / 2
+
+
+@cache
+def point_formula_switch(rho_max: float = 1.1, width: float = 1e-6) -> float:
+    """The rho_min from which the point formula (27) gives the exact mu_min (about 0.2398; the paper's rho_RQ is 0.2240).
+
+    Bisection to `width`: above the switch the excess is flat (the formula is exact), which stalls false position.
+    """
+    off, exact = float(value("rho_RQ")) / 2, POINT_FORMULA_EXACT_FROM
+    while exact - off > width:
+        mid = (off + exact) / 2
+        off, exact = (off, mid) if _point_formula_excess(mid, rho_max) >= 0 else (mid, exact)
+    return exact
+
+
+def fig9_contours(fine: tuple[int, int] = (161, 101), searched: tuple[int, int] = (8, 11)) -> ContourData:
+    """Fig. 9a/b: closed forms on a `fine` grid (rho_min x rho_max samples), the search on a `searched` grid
+    (rho_min in ]0, POINT_FORMULA_EXACT_FROM], plus the switch column, x rho_max); searched = (0, 0): none."""
     rho_rq = float(value("rho_RQ"))
-    qq = _gi.qq_curve(np.linspace(EDGE, 0.25 - EDGE, 100))
-    rq = _gi.rq_curve(np.linspace(-0.5 + EDGE, -EDGE, 100))
+    lo, hi = np.linspace(EDGE, 1.0 - EDGE, fine[0]), np.linspace(1.0 + EDGE, SQRT_3_2 - EDGE, fine[1])
+    points_min, points_max = point_formula_indices(*np.meshgrid(lo, hi))
+    s_lo = np.linspace(0.005, POINT_FORMULA_EXACT_FROM, searched[0]) if searched[0] else np.empty(0)
+    s_lo = np.unique(np.append(s_lo, point_formula_switch())) if searched[0] else s_lo
+    s_hi = np.linspace(1.0 + EDGE, SQRT_3_2 - EDGE, searched[1])
+    s_grid = np.meshgrid(s_lo, s_hi)
+    s_min = np.vectorize(exact_mu_min, otypes=[float])(*s_grid)
+    overestimate = point_formula_indices(*s_grid)[0] - s_min - EXACT_TOLERANCE
+    qq = _gi.qq_curve(np.linspace(EDGE, 0.25 - EDGE, 200))
+    rq = _gi.rq_curve(np.linspace(-0.5 + EDGE, -EDGE, 200))
     span = np.array([1.0, SQRT_3_2])
     boundaries = {
         "rho_SR": (np.full(2, float(value("rho_SR"))), span),
@@ -185,7 +242,8 @@ def fig9_contours(n_min: int = 41, n_max: int = 31) -> ContourData:
         "phi_QQ, eq. (28)": (np.asarray(qq[0]), np.asarray(qq[1])),
         "phi_RQ, eq. (30)": (np.asarray(rq[0]), np.asarray(rq[1])),
     }
-    return ContourData(lo, hi, exact_min, points_max, points_min, off, boundaries)
+    mu_min = np.where(lo >= POINT_FORMULA_EXACT_FROM, points_min, np.nan)
+    return ContourData(lo, hi, mu_min, points_max, Grid(s_lo, s_hi, s_min), Grid(s_lo, s_hi, overestimate), boundaries)
 
 
 # ---------------------------------------------------------------------------- Fig. 10
@@ -197,7 +255,7 @@ class OneSidedLimits:
 
     For each `bound` b: with mu_min >= b ('lower') and with mu_max <= 1/b ('upper'), the rho_max of the
     Q+ vertex (the Q-axis technique, exact: claims eq27, eq29) and the smallest rho_min whose W_rho then
-    meets the bound (bisection on the exact indices).
+    meets the bound (a root of the exact index, which grows with rho_min).
     """
 
     bound: Array
@@ -205,17 +263,42 @@ class OneSidedLimits:
     upper: tuple[Array, Array]
 
 
-def _smallest(ok: Callable[[float], bool]) -> float:
-    """The smallest rho_min in ]0, 1[ with ok(rho_min), ok being monotone (false below, true above)."""
-    return bisect_monotone(ok, EDGE, 1.0 - EDGE)
+ROOT_TOLERANCE = 1e-10  # on rho_min / L: the index then meets its bound to about 1e-10
 
 
-def _meets_mu_min(r: float, hi: float, bound: float) -> bool:
-    return exact_mu_min(r, hi) >= bound * (1 - SPEC_TOLERANCE)
+def increasing_root(f: Callable[[float], float], a: float, b: float) -> float:
+    """The root in [a, b] of f, increasing and continuous, f(a) < 0 < f(b) (else the end nearer the root).
+
+    The Illinois variant of false position: superlinear on smooth pieces, never leaving the bracket, so a
+    few evaluations of an index searched over W_rho suffice.
+    """
+    fa, fb = f(a), f(b)
+    if fa >= 0 or fb <= 0:
+        return a if fa >= 0 else b
+    side = 0
+    while b - a > ROOT_TOLERANCE * max(1.0, abs(a)):
+        c = (a * fb - b * fa) / (fb - fa)
+        c = min(max(c, a + (b - a) * 1e-3), b - (b - a) * 1e-3)  # a step of the bracket at least
+        fc = f(c)
+        if fc == 0:
+            return c
+        if fc < 0:
+            a, fa = c, fc
+            fb = fb / 2 if side == -1 else fb
+            side = -1
+        else:
+            b, fb = c, fc
+            fa = fa / 2 if side == 1 else fa
+            side = 1
+    return b
 
 
-def _meets_mu_max(r: float, hi: float, bound: float) -> bool:
-    return float(point_formula_indices(r, hi)[1]) <= (1 + SPEC_TOLERANCE) / bound
+def _mu_min_excess(r: float, hi: float, bound: float) -> float:
+    return exact_mu_min(r, hi) - bound * (1 - SPEC_TOLERANCE)
+
+
+def _mu_max_shortfall(r: float, hi: float, bound: float) -> float:
+    return (1 + SPEC_TOLERANCE) / bound - float(point_formula_indices(r, hi)[1])
 
 
 def fig10_one_sided(bounds: Array) -> OneSidedLimits:
@@ -224,7 +307,13 @@ def fig10_one_sided(bounds: Array) -> OneSidedLimits:
     lower, upper = np.empty((2, b.size)), np.empty((2, b.size))
     for k, m in enumerate(b):
         hi = qaxis_limits(mu_min=float(m), mu_max=1e12).rho_max
-        lower[:, k] = _smallest(partial(_meets_mu_min, hi=hi, bound=float(m))), hi
+        lower[:, k] = _smallest(partial(_mu_min_excess, hi=hi, bound=float(m))), hi
         hi = qaxis_limits(mu_min=1e-12, mu_max=float(1 / m)).rho_max
-        upper[:, k] = _smallest(partial(_meets_mu_max, hi=hi, bound=float(m))), hi
+        upper[:, k] = _smallest(partial(_mu_max_shortfall, hi=hi, bound=float(m))), hi
     return OneSidedLimits(b, (lower[0], lower[1]), (upper[0], upper[1]))
+
+
+def _smallest(f: Callable[[float], float]) -> float:
+    """The root of f, increasing in rho_min on ]0, 1[, bracketed first at POINT_FORMULA_EXACT_FROM (closed forms above)."""
+    split = POINT_FORMULA_EXACT_FROM
+    return increasing_root(f, EDGE, split) if f(split) >= 0 else increasing_root(f, split, 1.0 - EDGE)
