@@ -345,7 +345,7 @@ def _condition_claims() -> Iterator[Claim]:
         SECTION_COND,
         "On the Q-axis cond(J^-1) is the ratio of the largest to the smallest eigenvalue of J^-1",
         "along the Q-axis the inverse Jacobian is symmetrical; cond = ratio of the largest to the smallest eigenvalue",
-        f"J^-1(chi) = {text(M)}; eigenvalues {text([v for v, _, _ in eigen])}",
+        Prose("J^-1(chi) = ", M, "; eigenvalues ", sp.Tuple(*[v for v, _, _ in eigen])),
         holds=M == M.T and positive,
         method="symbolic",
         evidence=(
@@ -526,8 +526,8 @@ def _eq15() -> Claim:
         SECTION_LAMBDA,
         "On the Q-axis lambda_1 = 1 + 2chi has its eigenvector along the axis, lambda_{2,3} = 1 - chi across it",
         "lambda_1 = 1 + 2chi: eigenvector along the Q-axis; lambda_{2,3} = 1 - chi: eigenvectors perpendicular to it",
-        f"eigenvectors of {text(axial)}: {text(list(v_axial))}; of {text(transverse)}: {text(list(v_transverse))}; "
-        f"transmission factors (15) {text(qaxis_transmission_factors())}",
+        Prose("eigenvectors of ", axial, ": ", sp.Tuple(*v_axial), "; of ", transverse, ": ", sp.Tuple(*v_transverse),
+              "; transmission factors (15) ", sp.Tuple(*qaxis_transmission_factors())),
         holds=along and across,
         method="symbolic",
         evidence=(

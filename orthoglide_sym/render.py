@@ -201,7 +201,7 @@ nav a { margin-right: 1rem; }
 table { border-collapse: collapse; margin: 0.5rem 0 1rem; }
 th, td { border: 1px solid #d0d7de; padding: 0.25rem 0.6rem; text-align: left; vertical-align: top; }
 th { background: #f6f8fa; }
-table.coverage td:last-child { max-width: 50rem; }
+table.coverage { font-size: 0.9rem; } table.coverage td { padding: 0.1rem 0.6rem; }
 .badge { display: inline-block; padding: 0 0.45rem; border-radius: 1rem; color: #fff; font-size: 0.8rem; font-weight: 600;
          white-space: nowrap; background: var(--tone); }
 .claims { border-top: 1px solid #d0d7de; margin-bottom: 1rem; }

@@ -60,8 +60,9 @@ def test_corrected_forms_are_typeset():
     assert "text" in mixed[0] and "\\begin{matrix}" in mixed[1]["latex"] and "<mtable>" in mixed[1]["mathml"]
     assert claims.latex(record["eq21"], "corrected").startswith("\\text{(J J^T)^-1")
     for c in record.values():
-        if c["corrected"] and "Matrix(" in c["corrected"]:
-            assert c["corrected_math"], c["id"]  # no SymPy str shown as the corrected form
+        for statement in ("paper", "derived", "corrected"):
+            if "Matrix(" in (c[statement] or ""):
+                assert c[f"{statement}_math"], (c["id"], statement)  # no SymPy str shown for a formula
 
 
 class _Checker(html.parser.HTMLParser):
