@@ -45,9 +45,9 @@ class _MathML(MathMLPresentationPrinter):
         return super()._print_Symbol(sp.Symbol(SYMBOL_NAMES.get(sym, sym.name)), style)
 
 
-def latex(expr: sp.Basic | sp.MatrixBase) -> str:
-    """LaTeX (math mode) of a formula, symbols named as in the paper."""
-    return str(sp.latex(expr, symbol_names=_LATEX_NAMES))
+def latex(expr: Any, **settings: Any) -> str:
+    """LaTeX (math mode, unless `settings` say otherwise) of a formula, symbols named as in the paper."""
+    return str(sp.latex(expr, symbol_names=_LATEX_NAMES, **settings))
 
 
 def mathml(expr: sp.Basic | sp.MatrixBase) -> str:
@@ -76,4 +76,4 @@ def parts(statement: Statement) -> list[dict[str, str]] | None:
 
 def init_printing() -> None:
     """SymPy's notebook display (LaTeX, typeset by Jupyter) with the paper's symbol names."""
-    sp.init_printing(latex_printer=latex)
+    sp.init_printing(use_latex="mathjax", latex_printer=latex)

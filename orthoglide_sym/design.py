@@ -24,6 +24,7 @@ from .generated import critical_points as _cp
 from .generated import global_indices as _gi
 from .indices import is_singular
 from .qaxis import limits_for
+from .render import table_html
 from .validate import MAX_LENGTH, integer, length
 
 __all__ = ["design", "criterion", "Design", "StrategyDesign", "Criterion", "STRATEGIES"]
@@ -139,6 +140,12 @@ class Design:
     cube: float
     spec: Criterion
     strategies: tuple[StrategyDesign, ...]
+
+    def _repr_html_(self) -> str:
+        """Jupyter's display: a table, one row per strategy (lengths in the unit of the cube)."""
+        rows = [s.as_dict() for s in self.strategies]
+        caption = f"Designs for a cube of edge {self.cube:g}, {self.spec.describe()} (lengths in the unit of the cube)"
+        return table_html(caption, list(rows[0]), [list(r.values()) for r in rows])
 
 
 def _range(box: Box, index: str = "transmission") -> tuple[float, float]:

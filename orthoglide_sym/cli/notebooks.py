@@ -1,0 +1,26 @@
+"""`orthoglide notebooks`: the proof-checking notebooks executed in a Jupyter kernel, written as .ipynb (a source checkout)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from ..notebooks import SOURCE, write_notebooks
+from ..progress import bar
+from .support import output_folder
+
+
+def run(args: argparse.Namespace) -> None:
+    for path in write_notebooks(output_folder("--out", args.out), args.only, Path(args.source), bar("notebooks", quiet=False)):
+        print(path)
+
+
+def register(sub: Any) -> None:
+    p = sub.add_parser("notebooks", help="execute the proof-checking notebooks (needs the extra 'notebooks' and the source repository)",
+                       description="Execute notebooks/section*.py in a Jupyter kernel and write DIR/NAME.ipynb, outputs included. "
+                                   "Example: orthoglide notebooks --out executed --only section4")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--only", metavar="NAME", help="only the notebook whose name starts with NAME (section2 ... section6)")
+    p.add_argument("--source", default=str(SOURCE), help="folder of the notebooks (default: notebooks/ of the source checkout)")
+    p.set_defaults(run=run)
