@@ -1,6 +1,7 @@
 """The coverage of the paper by the claim record, and the report written from it."""
 
 import html.parser
+import io
 import re
 import subprocess
 import sys
@@ -9,6 +10,7 @@ import pytest
 
 from orthoglide_sym import claims, coverage, render, report
 from orthoglide_sym.cli import main
+from orthoglide_sym.plotting import figures
 from orthoglide_sym.plotting.data import CAPTIONS
 
 
@@ -180,3 +182,21 @@ def test_report_runs_without_sympy_or_matplotlib_and_figures_say_what_is_missing
     bad = subprocess.run([sys.executable, "-c", block + f"sys.exit(main(['figures', '--out', {str(tmp_path)!r}]))"],
                          capture_output=True, text=True, cwd="/")
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "needs matplotlib" in bad.stderr
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_figures_and_report_show_progress_on_a_terminal(tmp_path, capsys, monkeypatch):
+    terminal = _Terminal()
+    monkeypatch.setattr("orthoglide_sym.progress.sys.stderr", terminal)
+    assert main(["figures", "--out", str(tmp_path), "--only", "fig6", "--draft"]) == 0
+    assert terminal.getvalue().startswith("\rfigures [") and "fig6" in terminal.getvalue() and terminal.getvalue().endswith("100%  done\n")
+    terminal.seek(0)
+    terminal.truncate()
+    monkeypatch.setattr("orthoglide_sym.plotting.figures.FIGURES", {"fig5": figures.FIGURES["fig5"]})  # one figure is enough
+    assert main(["report", "--out", str(tmp_path / "r"), "--draft"]) == 0
+    assert terminal.getvalue().startswith("\rreport [") and terminal.getvalue().endswith("100%  done\n")
+    capsys.readouterr()
