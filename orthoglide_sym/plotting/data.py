@@ -209,7 +209,7 @@ def _point_formula_excess(rho_min: float, rho_max: float) -> float:
 
 
 @cache
-def point_formula_switch(rho_max: float = 1.1, width: float = 1e-6) -> float:
+def point_formula_switch(rho_max: float = 1.1, width: float = 1e-5) -> float:
     """The rho_min from which the point formula (27) gives the exact mu_min (about 0.2398; the paper's rho_RQ is 0.2240).
 
     Bisection to `width`: above the switch the excess is flat (the formula is exact), which stalls false position.
@@ -263,7 +263,7 @@ class OneSidedLimits:
     upper: tuple[Array, Array]
 
 
-ROOT_TOLERANCE = 1e-10  # on rho_min / L: the index then meets its bound to about 1e-10
+ROOT_TOLERANCE = 1e-9  # on rho_min / L: the index then meets its bound to about 1e-9
 
 
 def increasing_root(f: Callable[[float], float], a: float, b: float) -> float:
