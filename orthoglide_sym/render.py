@@ -83,8 +83,8 @@ class Table:
 class Entry:
     """One claim: an anchored title, its verdict and method, labelled statements, and its evidence (collapsed).
 
-    `fields` are (label, content) pairs; `columns` names those the HTML page shows as columns of the claims
-    table (the others go under the title); the Markdown file lists them all.
+    `fields` are (label, content) pairs; the Markdown file lists them all, the HTML page shows those named by
+    the `columns` of its `Entries` as columns and the others under the title.
     """
 
     anchor: str
@@ -95,7 +95,6 @@ class Entry:
     fields: tuple[tuple[str, Inlines], ...]
     evidence: str
     links: tuple[Link, ...] = ()
-    columns: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -259,11 +258,11 @@ def _evidence(text: str) -> str:
     return f"<details><summary>evidence</summary><p>{_h(text)}</p></details>"
 
 
-def _html_row(e: Entry) -> str:
+def _html_row(e: Entry, columns: tuple[str, ...]) -> str:
     shown = dict(e.fields)
     notes = "".join(f'<div class="note"><span class="label">{_h(label)}</span>{_html_inlines(items)}</div>'
-                    for label, items in e.fields if label not in e.columns and items)
-    cells = "".join(f"<div>{_html_statement(shown.get(c, ()))}</div>" for c in e.columns)
+                    for label, items in e.fields if label not in columns and items)
+    cells = "".join(f"<div>{_html_statement(shown.get(c, ()))}</div>" for c in columns)
     links = "".join(f"<br>{_html_inline(link)}" for link in e.links)
     return (f'<div class="claim" id="{_h(e.anchor)}" style="{_tone(e.verdict)}">'
             f'<div class="id"><a href="#{_h(e.anchor)}">{_h(e.label)}</a></div>'
@@ -296,7 +295,7 @@ def _html_block(block: Heading | Paragraph | Table | Entries | Figure) -> str:
         if not block.columns:
             return "\n".join(_html_stacked(e) for e in block.entries)
         head = '<div class="claim head"><div>id</div><div>claim</div>' + "".join(f"<div>{_h(c)}</div>" for c in block.columns) + "<div>verdict</div></div>"
-        return '<div class="claims">' + head + "\n".join(_html_row(e) for e in block.entries) + "</div>"
+        return '<div class="claims">' + head + "\n".join(_html_row(e, block.columns) for e in block.entries) + "</div>"
     return (f'<figure><img alt="{_h(block.caption)}" src="{block.embedded}">'
             f'<figcaption>{_h(block.caption)} (<a href="{_h(block.alternative)}">SVG</a>)</figcaption></figure>')
 

@@ -52,8 +52,8 @@ def _statements(c: dict[str, Any]) -> tuple[tuple[str, Inlines], ...]:
     return tuple(fields)
 
 
-def _entry(c: dict[str, Any], anchor: str, links: tuple[Link, ...], columns: tuple[str, ...]) -> Entry:
-    return Entry(anchor, c["id"], c["title"], c["verdict"], c["method"], _statements(c), c["evidence"], links, columns)
+def _entry(c: dict[str, Any], anchor: str, links: tuple[Link, ...] = ()) -> Entry:
+    return Entry(anchor, c["id"], c["title"], c["verdict"], c["method"], _statements(c), c["evidence"], links)
 
 
 def document(figures: Sequence[Figure] = ()) -> Document:
@@ -82,12 +82,12 @@ def document(figures: Sequence[Figure] = ()) -> Document:
                                         for item, found in rows), "coverage"),
         Heading(2, "Errata", "errata"),
         Paragraph((Text(f"{len(errata)} printed statements differ from the derivation; each with its corrected form and the evidence."),)),
-        Entries((), tuple(_entry(c, f"erratum-{c['id']}", (Link("the claim", c["id"]),), ()) for c in errata)),
+        Entries((), tuple(_entry(c, f"erratum-{c['id']}", (Link("the claim", c["id"]),)) for c in errata)),
         Heading(2, "Claims", "claims"),
     ]
     for section, group in _grouped(entries).items():
         blocks += [Heading(3, section),
-                   Entries(COLUMNS, tuple(_entry(c, c["id"], (Link("erratum", f"erratum-{c['id']}"),) if c["verdict"] == "erratum" else (), COLUMNS)
+                   Entries(COLUMNS, tuple(_entry(c, c["id"], (Link("erratum", f"erratum-{c['id']}"),) if c["verdict"] == "erratum" else ())
                                           for c in group))]
     blocks.append(Heading(2, "Figures", "figures"))
     if figures:

@@ -148,7 +148,7 @@ def test_fig10_one_sided_limits_meet_their_bound_and_no_smaller_rho_min_does():
 
 
 def test_every_figure_has_a_caption_a_drawing_and_its_settings():
-    assert list(figures.FIGURES) == list(fd.CAPTIONS) == list(figures.FINE) == list(figures.DRAFT)
+    assert list(figures.FIGURES) == list(fd.CAPTIONS) == list(figures.DRAFT)
 
 
 def test_importing_the_plotting_api_imports_no_matplotlib():

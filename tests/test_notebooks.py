@@ -54,7 +54,7 @@ def test_every_notebook_starts_from_the_repository_root_too():
 
 
 def test_notebooks_command_writes_executed_notebooks(tmp_path, capsys):
-    assert main(["notebooks", "--out", str(tmp_path), "--only", "section3"]) == 0
+    assert main(["notebooks", "--out", str(tmp_path), "--only", "section2"]) == 0
     written = tmp_path / "section2_kinematics.ipynb"
     assert capsys.readouterr().out.split() == [str(written)] and sorted(p.name for p in tmp_path.iterdir()) == [written.name]
     executed = nbformat.read(written, as_version=4)

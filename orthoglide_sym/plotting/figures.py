@@ -31,11 +31,7 @@ FORMATS = ("png", "svg")
 SVG_SALT = "orthoglide-sym"  # matplotlib's svg.hashsalt: the ids of an SVG file, the same on every run
 _PYPLOT: ContextVar[bool] = ContextVar("pyplot", default=True)
 
-# Sample counts of each figure's parameters: the command's defaults, and --draft (coarse, for tests; curves still smooth)
-FINE: dict[str, dict[str, Any]] = {
-    "fig3": {"n": 301}, "fig5": {"n": 400}, "fig6": {"n": 400}, "fig7": {"n": 400},
-    "fig9a": {"fine": (161, 101), "searched": (7, 11)}, "fig9b": {"fine": (161, 101)}, "fig10": {"n": 41}, "fig11a": {"n": 300}, "fig11b": {"n": 300},
-}
+# --draft: coarser parameters for each figure (for tests too), every curve still smooth; the defaults are the functions' own
 DRAFT: dict[str, dict[str, Any]] = {
     "fig3": {"n": 121}, "fig5": {"n": 120}, "fig6": {"n": 120}, "fig7": {"n": 120},
     "fig9a": {"fine": (81, 51), "searched": (4, 5)}, "fig9b": {"fine": (81, 51)}, "fig10": {"n": 20}, "fig11a": {"n": 120}, "fig11b": {"n": 120},
@@ -296,13 +292,12 @@ def write_figures(out: Path, only: str | None = None, draft: bool = False,
                   progress: Callable[[float, float, str], None] | None = None) -> list[Path]:
     """Draw every figure (or only `only`, a name of FIGURES) into the folder `out` as NAME.png and NAME.svg."""
     chosen = [name for name in FIGURES if only in (None, name)]
-    settings = DRAFT if draft else FINE
     written = []
     for k, name in enumerate(chosen):
         if progress:
             progress(k, len(chosen), name)
         with detached():
-            fig = FIGURES[name](**settings[name])
+            fig = FIGURES[name](**(DRAFT[name] if draft else {}))
         for fmt in FORMATS:
             path = out / f"{name}.{fmt}"
             write_atomic(path, render(fig, fmt))
