@@ -204,7 +204,7 @@ table.coverage { font-size: 0.9rem; } table.coverage td { padding: 0.1rem 0.6rem
 .badge { display: inline-block; padding: 0 0.45rem; border-radius: 1rem; color: #fff; font-size: 0.8rem; font-weight: 600;
          white-space: nowrap; background: var(--tone); }
 .claims { border-top: 1px solid #d0d7de; margin-bottom: 1rem; }
-.claim { display: grid; grid-template-columns: 9rem minmax(0, 1.25fr) minmax(0, 1fr) minmax(0, 1fr) 8.5rem; column-gap: 0.9rem;
+.claim { display: grid; grid-template-columns: 8.5rem minmax(0, 1.25fr) minmax(0, 1fr) minmax(0, 1fr) 10rem; column-gap: 0.9rem;
          padding: 0.45rem 0.4rem; border-bottom: 1px solid #d0d7de; border-left: 4px solid var(--tone); }
 .claim.head { font-weight: 600; background: #f6f8fa; border-left-color: #d0d7de; }
 .claim > * { min-width: 0; }

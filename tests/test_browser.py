@@ -91,6 +91,10 @@ def test_nothing_overflows_1280_px(page):
         return true;
     }}).map(e => e.tagName + '.' + e.className)""")
     assert wide == []
+    spilled = tab.evaluate("""[...document.querySelectorAll('.claim .badge, .claim .method, .claim .id a')].filter(e => {
+        const cell = e.closest('.claim > *').getBoundingClientRect(); return e.getBoundingClientRect().right > cell.right + 0.5;
+    }).map(e => e.closest('.claim').id)""")
+    assert spilled == []  # the verdicts and ids fit their column of the claims table
 
 
 def test_every_link_resolves_and_coverage_links_reach_their_claims(page):
