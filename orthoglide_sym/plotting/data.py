@@ -266,13 +266,14 @@ class OneSidedLimits:
 ROOT_TOLERANCE = 1e-9  # on rho_min / L: the index then meets its bound to about 1e-9
 
 
-def increasing_root(f: Callable[[float], float], a: float, b: float) -> float:
-    """The root in [a, b] of f, increasing and continuous, f(a) < 0 < f(b) (else the end nearer the root).
+def increasing_root(f: Callable[[float], float], a: float, b: float, fa: float | None = None, fb: float | None = None) -> float:
+    """The root in [a, b] of f, increasing and continuous, f(a) < 0 < f(b) (else the end nearer the root);
+    `fa`, `fb`: f(a), f(b) when known.
 
     The Illinois variant of false position: superlinear on smooth pieces, never leaving the bracket, so a
     few evaluations of an index searched over W_rho suffice.
     """
-    fa, fb = f(a), f(b)
+    fa, fb = f(a) if fa is None else fa, f(b) if fb is None else fb
     if fa >= 0 or fb <= 0:
         return a if fa >= 0 else b
     side = 0
@@ -307,13 +308,20 @@ def fig10_one_sided(bounds: Array) -> OneSidedLimits:
     lower, upper = np.empty((2, b.size)), np.empty((2, b.size))
     for k, m in enumerate(b):
         hi = qaxis_limits(mu_min=float(m), mu_max=1e12).rho_max
-        lower[:, k] = _smallest(partial(_mu_min_excess, hi=hi, bound=float(m))), hi
+        lower[:, k] = _smallest(partial(_mu_min_excess, hi=hi, bound=float(m)), lower[0, k - 1] if k else None), hi
         hi = qaxis_limits(mu_min=1e-12, mu_max=float(1 / m)).rho_max
         upper[:, k] = _smallest(partial(_mu_max_shortfall, hi=hi, bound=float(m))), hi
     return OneSidedLimits(b, (lower[0], lower[1]), (upper[0], upper[1]))
 
 
-def _smallest(f: Callable[[float], float]) -> float:
-    """The root of f, increasing in rho_min on ]0, 1[, bracketed first at POINT_FORMULA_EXACT_FROM (closed forms above)."""
+def _smallest(f: Callable[[float], float], near: float | None = None) -> float:
+    """The root of f, increasing in rho_min on ]0, 1[, bracketed first at POINT_FORMULA_EXACT_FROM (closed forms above),
+    then, below it, at `near` (the root for the previous bound, close by) when given."""
     split = POINT_FORMULA_EXACT_FROM
-    return increasing_root(f, EDGE, split) if f(split) >= 0 else increasing_root(f, split, 1.0 - EDGE)
+    at_split = f(split)
+    if at_split < 0:
+        return increasing_root(f, split, 1.0 - EDGE, fa=at_split)
+    if near is not None and EDGE < near < split:
+        at_near = f(near)
+        return increasing_root(f, near, split, at_near, at_split) if at_near < 0 else increasing_root(f, EDGE, near, fb=at_near)
+    return increasing_root(f, EDGE, split, fb=at_split)
