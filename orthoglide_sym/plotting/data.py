@@ -209,7 +209,7 @@ def _point_formula_excess(rho_min: float, rho_max: float) -> float:
 
 
 @cache
-def point_formula_switch(rho_max: float = 1.1, width: float = 1e-5) -> float:
+def point_formula_switch(rho_max: float = 1.0 + EDGE, width: float = 1e-5) -> float:
     """The rho_min from which the point formula (27) gives the exact mu_min (about 0.2398; the paper's rho_RQ is 0.2240).
 
     Bisection to `width`: above the switch the excess is flat (the formula is exact), which stalls false position.

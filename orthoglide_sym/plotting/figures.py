@@ -143,7 +143,7 @@ def _label_positions(ax: Axes, cs: Any, taken: list[tuple[float, float]]) -> lis
     for level in cs.allsegs:
         points = np.concatenate([seg for seg in level if len(seg) > 1] or [np.empty((0, 2))])
         u = np.column_stack([(points[:, 0] - x0) / (x1 - x0), (points[:, 1] - y0) / (y1 - y0)])
-        inside = np.all((u > 0.06) & (u < 0.94), axis=1)
+        inside = np.all((u > 0.03) & (u < 0.97), axis=1)
         if not inside.any():
             continue
         u, points = u[inside], points[inside]
