@@ -8,6 +8,8 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
+from .render import table_html
+
 VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending")
 STATEMENTS = ("paper", "derived", "corrected")  # the fields with a typeset form, `<field>_math`
 
@@ -16,8 +18,6 @@ class Claims(list[dict[str, Any]]):
     """Claims of the record (each a dict as in claims.json); Jupyter shows them as a table."""
 
     def _repr_html_(self) -> str:
-        from .render import table_html
-
         counts = ", ".join(f"{n} {v}" for v, n in summary(self).items() if n)
         rows = ([c["id"], c["section"], c["verdict"], c["method"], c["title"]] for c in self)
         return table_html(f"{len(self)} claims: {counts}", ("id", "section", "verdict", "method", "title"), rows)
