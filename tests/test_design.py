@@ -1,8 +1,11 @@
 """The three design strategies (Table 3), Section 6, Table 4, the prototype, and Propositions 1-2 and the
 Corollary as properties, checked by brute force (tests/bruteforce.py), not by the closed forms."""
 
+import io
 import json
 
+import numpy as np
+import pandas as pd  # the test extra has it; the package never imports it
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -57,7 +60,7 @@ def test_reported_ranges_equal_brute_force_over_the_actual_workspaces(table4):
 def test_the_prototype(capsys):
     assert main(["design", "--cube", "200", "--mu", "0.5", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data["cube"] == 200 and data["mu"] == [0.5, 2.0]
+    assert data["cube"] == 200 and (data["mu_min"], data["mu_max"]) == (0.5, 2.0)
     keys = {"strategy", "L", "rho_min", "rho_max", "delta_rho", "p_min", "p_max", "c_over_delta_rho", "mu_cube", "mu_joint_space",
             "joint_space_singular", "rho_sum_max", "mu_joint_space_constrained"}
     assert all(set(s) == keys for s in data["strategies"])
@@ -176,21 +179,139 @@ def test_symmetric_bounds_by_bisection_reproduce_eq36():
 @pytest.mark.parametrize(
     "argv, words",
     [
-        (["design", "--cube", "200", "--mu", "1.5"], "mu must lie in (0, 1)"),
-        (["design", "--cube", "-1", "--mu", "0.5"], "cube must be positive"),
-        (["design", "--cube", "nan", "--mu", "0.5"], "finite number"),
-        (["design", "--cube", "200"], "exactly one criterion"),
-        (["design", "--cube", "200", "--mu", "0.5", "--condition", "3"], "exactly one criterion"),
-        (["design", "--cube", "200", "--mu-min", "0.5"], "together"),
-        (["design", "--cube", "200", "--mu-min", "1.2", "--mu-max", "2"], "mu_min must lie"),
-        (["design", "--cube", "200", "--mu-min", "0.5", "--mu-max", "0.9"], "mu_max must lie"),
-        (["design", "--cube", "200", "--mu", "0.5", "--strategy", "4"], "expected 1, 2 or 3"),
+        (["design", "--cube", "200", "--mu", "1.5"], "error: --mu must lie in (0, 1), got 1.5"),
+        (["design", "--cube", "-1", "--mu", "0.5"], "error: --cube must be positive"),
+        (["design", "--cube", "nan", "--mu", "0.5"], "argument --cube: expected a finite number"),
+        (["design", "--cube", "200"], "give exactly one criterion: --mu (or --transmission), --mu-min with --mu-max, --manipulability, or --condition"),
+        (["design", "--cube", "200", "--mu", "0.5", "--condition", "3"], "exactly one criterion: --mu (or --transmission), --mu-min with --mu-max, "
+                                                                          "--manipulability, or --condition (got --mu, --condition)"),
+        (["design", "--cube", "200", "--mu-min", "0.5"], "--mu-min and --mu-max must be given together (got --mu-min)"),
+        (["design", "--cube", "200", "--mu-min", "1.2", "--mu-max", "2"], "--mu-min must lie in (0, 1)"),
+        (["design", "--cube", "200", "--mu-min", "0.5", "--mu-max", "0.9"], "--mu-max must lie in (1, inf)"),
+        (["design", "--cube", "200", "--mu", "0.5", "--strategy", "4"], "argument --strategy: expected 1, 2 or 3"),
+        (["design", "--cube", "200", "--mu", "1e-20"], "error: --mu too loose for double precision"),
+        (["design", "--cube", "200", "--mu", str(1 - 2**-53), "--strategy", "3"], "error: --mu too tight for double precision"),
+        (["design", "--cube", "1e150", "--mu", "0.5"], "take a smaller --cube"),
+        (["design", "--cube", "100", "200", "--mu", "0.3", "0.4", "0.5"],
+         "--cube and --mu must give the same number of values, or one: got 2 for --cube, 3 for --mu"),
+        (["design", "--cube", "200", "--mu", "0.5", "--json", "--csv"], "argument --csv: not allowed with argument --json"),
     ],
 )
-def test_design_bad_input_one_line_exit_2(capsys, argv, words):
+def test_design_bad_input_one_line_exit_2_naming_the_flag(capsys, argv, words):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and words in err, err
+
+
+def test_design_command_sweeps_with_several_values(capsys):
+    """--json prints one design, or a list of them; --csv a table of the sweep's records."""
+    assert main(["design", "--cube", "200", "--mu", "0.3", "0.4", "0.5", "--json"]) == 0
+    listed = json.loads(capsys.readouterr().out)
+    assert [d["mu_min"] for d in listed] == [0.3, 0.4, 0.5] and listed == [d.to_dict() for d in dz.sweep(200.0, mu=[0.3, 0.4, 0.5])]
+    assert main(["design", "--cube", "200", "--mu", "0.5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out) == dz.design(200.0, mu=0.5).to_dict()
+    assert main(["design", "--cube", "100", "200", "--mu", "0.5", "--strategy", "2", "--csv"]) == 0
+    table = pd.read_csv(io.StringIO(capsys.readouterr().out))
+    assert list(table["cube"]) == [100.0, 200.0] and list(table["L"]) == [d.strategies[0].L for d in dz.sweep([100.0, 200.0], mu=0.5, strategy=2)]
+    assert main(["design", "--cube", "200", "--mu", "0.4", "0.5"]) == 0
+    assert capsys.readouterr().out.count("Designs for a 200 x 200 x 200 cube") == 2
+
+
+@pytest.mark.parametrize("cube, spec", [("200", ["--mu", "0.5"]), ("200", ["--mu", "0.2"]), ("0.2", ["--condition", "3"]),
+                                        ("1e-3", ["--mu-min", "0.3", "--mu-max", "3"]), ("0.05", ["--mu", "0.1"]), ("99999", ["--mu", "0.5"]),
+                                        ("3e12", ["--manipulability", "0.3"]), ("5e-324", ["--mu", "0.5", "--strategy", "2"])])  # found: 10^-324 = 0
+def test_the_design_table_fits_100_columns_with_one_precision_a_column(capsys, cube, spec):
+    assert main(["design", "--cube", cube, *spec]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert max(map(len, lines)) <= 100
+    head = next(i for i, line in enumerate(lines) if line.startswith("strategy"))
+    rows = [line.split() for line in lines[head + 1 :][: lines[head + 1 :].index("") if "" in lines[head + 1 :] else None]]
+    for column in range(1, 8):  # the lengths and C/drho: as many decimals in every row
+        assert len({len(r[column].partition(".")[2]) for r in rows}) == 1, (column, rows)
+
+
+def test_a_strategy_whose_w_rho_exceeds_the_bounds_says_so(capsys):
+    """Strategy 2 at mu = 0.2: the cube meets [0.2, 5], its W_rho reaches 5.8; strategy 1's W_rho is singular."""
+    assert main(["design", "--cube", "200", "--mu", "0.2"]) == 0
+    notes = capsys.readouterr().out.split("\n\n")[-1].splitlines()
+    assert notes == ["strategy 1: W_rho holds the parallel singularity, and no limit on rho_x+rho_y+rho_z removes it",
+                     "strategy 2: W_rho exceeds the bounds, mu up to 5.815 against 5 (not its cube)"]
+    assert main(["design", "--cube", "200", "--mu", "0.6"]) == 0  # above mu*: strategy 2's W_rho meets the bounds (the Corollary)
+    assert "strategy 1: W_rho exceeds" in (out := capsys.readouterr().out) and "strategy 2: W_rho exceeds" not in out
+    assert main(["design", "--cube", "200", "--condition", "3", "--strategy", "2"]) == 0
+    assert "strategy 2: W_rho exceeds the bounds, condition number up to 3.015 against 3 (not its cube)" in capsys.readouterr().out
+
+
+def test_design_excess_is_searched_over_the_actual_joint_space():
+    d = dz.design(1.0, condition=3.0, strategy=2)
+    s = d.strategies[0]
+    joint = bf.joint_box_extremes(s.rho_min / s.L, s.rho_max / s.L, index="condition")
+    (excess,) = d.joint_space_excess()
+    assert (excess.strategy, excess.side, excess.bound) == (2, "high", 3.0) and excess.value == pytest.approx(joint.high.value, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    "given, each",
+    [
+        (dict(cube=200.0, mu=[0.3, 0.5, 0.7]), [dict(cube=200.0, mu=m) for m in (0.3, 0.5, 0.7)]),
+        (dict(cube=[100.0, 300.0], mu=0.5), [dict(cube=c, mu=0.5) for c in (100.0, 300.0)]),
+        (dict(cube=np.array([50.0, 80.0]), mu_min=[0.4, 0.45], mu_max=2.0),
+         [dict(cube=50.0, mu_min=0.4, mu_max=2.0), dict(cube=80.0, mu_min=0.45, mu_max=2.0)]),
+        (dict(cube=1.0, manipulability=(0.5, 0.6), strategy=2), [dict(cube=1.0, manipulability=w, strategy=2) for w in (0.5, 0.6)]),
+        (dict(cube=1.0, condition=[2.5, 3.0], strategy=1), [dict(cube=1.0, condition=k, strategy=1) for k in (2.5, 3.0)]),
+    ],
+)
+def test_a_sweep_gives_the_design_of_each_input_in_order(given, each):
+    swept = dz.sweep(**given)
+    assert isinstance(swept, tuple) and len(swept) == len(each)
+    for d, call in zip(swept, each):
+        assert d == dz.design(call.pop("cube"), **call)
+
+
+def test_a_sweep_designs_like_one_design_at_a_time_across_the_switch_of_strategy_1():
+    """Sweeping batches every search: strategy 1's software limit and W_rho's singularity change with mu (0.2929, 0.5259)."""
+    mus = [0.25, 0.29, 0.296, 0.5, 0.52, 0.5259, 0.526, 0.6, 0.9]
+    assert list(dz.sweep(200.0, mu=mus)) == [dz.design(200.0, mu=m) for m in mus]
+
+
+def test_sweep_records_are_one_flat_row_a_strategy_and_its_json_the_same():
+    swept = dz.sweep([100.0, 200.0], mu=0.5)
+    records = swept.to_records()
+    assert len(records) == 6 and [r["strategy"] for r in records] == [1, 2, 3] * 2 and [r["cube"] for r in records] == [100.0] * 3 + [200.0] * 3
+    assert all(r.keys() == records[0].keys() for r in records)
+    assert all(v is None or isinstance(v, (int, float, str, bool)) for r in records for v in r.values())
+    first = records[0]
+    s1 = swept[0].strategies[0]
+    assert (first["mu_min"], first["mu_max"], first["L"]) == (0.5, 2.0, s1.L)
+    assert (first["mu_cube_min"], first["mu_cube_max"]) == s1.mu_cube and first["mu_joint_space_min"] is None  # singular W_rho
+    assert json.loads(swept.to_json()) == records
+
+
+def test_a_dataframe_takes_the_records_and_the_json_as_they_are():
+    pandas = pd
+    swept = dz.sweep(200.0, mu=[0.4, 0.5, 0.6])
+    frame = pandas.DataFrame(swept.to_records())
+    assert frame.shape == (9, len(swept.to_records()[0])) and list(frame["strategy"]) == [1, 2, 3] * 3
+    assert frame.loc[frame["strategy"] == 2, "L"].tolist() == [d.strategies[1].L for d in swept]
+    read = pandas.read_json(io.StringIO(swept.to_json()))
+    assert read["L"].tolist() == pytest.approx(frame["L"].tolist(), rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    "given, words",
+    [
+        (dict(cube=[1.0, 2.0, 3.0], mu=[0.4, 0.5]), "cube and mu must give the same number of values, or one: got 3 for cube, 2 for mu"),
+        (dict(cube=200.0, mu=[]), "mu must hold at least one value"),
+        (dict(cube=200.0, mu=[[0.4, 0.5]]), "mu must be a number or a flat sequence of numbers"),
+        (dict(cube=[200.0, -1.0], mu=0.5), "cube must be positive"),
+        (dict(cube=200.0, mu=[0.5, 1.5]), "mu must lie in (0, 1), got 1.5"),
+        (dict(cube=200.0, mu=[0.5], condition=[3.0]), "exactly one criterion"),
+    ],
+)
+def test_a_bad_sweep_names_the_argument(given, words):
+    with pytest.raises(InputError) as raised:
+        dz.sweep(**given)
+    assert words in str(raised.value)
 
 
 def test_design_api_refuses_unknown_strategy():

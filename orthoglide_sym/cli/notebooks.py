@@ -8,7 +8,7 @@ from typing import Any
 
 from ..notebooks import SOURCE, write_notebooks
 from ..progress import bar
-from .support import output_folder
+from .support import command, output_folder, runs
 
 
 def run(args: argparse.Namespace) -> None:
@@ -17,10 +17,10 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("notebooks", help="execute the proof-checking notebooks (needs the extra 'notebooks' and the source repository)",
-                       description="Execute notebooks/section*.py in a Jupyter kernel and write DIR/NAME.ipynb, outputs included. "
-                                   "Example: orthoglide notebooks --out executed --only section4")
-    p.add_argument("--out", required=True, help="output folder")
+    p = command(sub, "notebooks", "the proof-checking notebooks executed in a Jupyter kernel, as .ipynb (needs the extra 'notebooks' "
+                "and the source repository)", units="lengths in units of L, as in the notebooks",
+                examples=["notebooks --out executed", "notebooks --out executed --only section4"])
+    p.add_argument("--out", required=True, help="output folder (NAME.ipynb)")
     p.add_argument("--only", metavar="NAME", help="only the notebook whose name starts with NAME (section2 ... section6)")
     p.add_argument("--source", default=str(SOURCE), help="folder of the notebooks (default: notebooks/ of the source checkout)")
-    p.set_defaults(run=run)
+    runs(p, run)
