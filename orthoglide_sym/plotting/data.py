@@ -8,14 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from functools import cache, partial
+from functools import cache
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..constants import value
 from ..design import SPEC_TOLERANCE
-from ..extremes import Box, extreme
+from ..extremes import Box, extreme, search
 from ..generated import dexterity as _dex
 from ..generated import global_indices as _gi
 from ..generated import jacobian as _gj
@@ -195,11 +196,15 @@ class ContourData:
         return np.asarray(self.overestimate.z > 0, dtype=bool)
 
 
-def exact_mu_min(rho_min: float, rho_max: float) -> float:
-    """mu_min over W_rho: the point formula (27) from POINT_FORMULA_EXACT_FROM up, the search below it (claim eq27)."""
-    if rho_min >= POINT_FORMULA_EXACT_FROM:
-        return float(point_formula_indices(rho_min, rho_max)[0])
-    return extreme(Box(rho_min, rho_max), "transmission", "min").value
+def exact_mu_min(rho_min: Any, rho_max: Any) -> Array:
+    """mu_min over W_rho for arrays of joint limits (broadcast): the point formula (27) from POINT_FORMULA_EXACT_FROM
+    up, one batched search over the W_rho below it (claim eq27)."""
+    lo, hi = np.broadcast_arrays(np.asarray(rho_min, dtype=float), np.asarray(rho_max, dtype=float))
+    mu = np.array(point_formula_indices(lo, hi)[0], dtype=float)
+    below = lo < POINT_FORMULA_EXACT_FROM
+    found = search([(Box(float(a), float(b)), "transmission") for a, b in zip(lo[below], hi[below])])
+    mu[below] = [low.value for low, _ in found]
+    return mu
 
 
 def _point_formula_excess(rho_min: float, rho_max: float) -> float:
@@ -221,7 +226,7 @@ def point_formula_switch(rho_max: float = 1.0 + EDGE, width: float = 1e-5) -> fl
     return exact
 
 
-def fig9_contours(fine: tuple[int, int] = (161, 101), searched: tuple[int, int] = (8, 11)) -> ContourData:
+def fig9_contours(fine: tuple[int, int] = (161, 101), searched: tuple[int, int] = (10, 21)) -> ContourData:
     """Fig. 9a/b: closed forms on a `fine` grid (rho_min x rho_max samples), the search on a `searched` grid
     (rho_min in ]0, POINT_FORMULA_EXACT_FROM], plus the switch column, x rho_max); searched = (0, 0): none."""
     rho_rq = float(value("rho_RQ"))
@@ -231,7 +236,7 @@ def fig9_contours(fine: tuple[int, int] = (161, 101), searched: tuple[int, int] 
     s_lo = np.unique(np.append(s_lo, point_formula_switch())) if searched[0] else s_lo
     s_hi = np.linspace(1.0 + EDGE, SQRT_3_2 - EDGE, searched[1])
     s_grid = np.meshgrid(s_lo, s_hi)
-    s_min = np.vectorize(exact_mu_min, otypes=[float])(*s_grid)
+    s_min = exact_mu_min(*s_grid)
     overestimate = point_formula_indices(*s_grid)[0] - s_min - EXACT_TOLERANCE
     qq = _gi.qq_curve(np.linspace(EDGE, 0.25 - EDGE, 200))
     rq = _gi.rq_curve(np.linspace(-0.5 + EDGE, -EDGE, 200))
@@ -266,62 +271,52 @@ class OneSidedLimits:
 ROOT_TOLERANCE = 1e-9  # on rho_min / L: the index then meets its bound to about 1e-9
 
 
-def increasing_root(f: Callable[[float], float], a: float, b: float, fa: float | None = None, fb: float | None = None) -> float:
-    """The root in [a, b] of f, increasing and continuous, f(a) < 0 < f(b) (else the end nearer the root);
-    `fa`, `fb`: f(a), f(b) when known.
+def increasing_roots(f: Callable[[Array, NDArray[np.int_]], Array], a: Array, b: Array) -> Array:
+    """Roots of n increasing, continuous functions, the k-th in [a[k], b[k]] with f_k(a[k]) < 0 < f_k(b[k]) (else the end
+    nearer its root); f(x, k) evaluates f_k at x[i] for the indices k, all at once (one batched search over W_rho).
 
-    The Illinois variant of false position: superlinear on smooth pieces, never leaving the bracket, so a
-    few evaluations of an index searched over W_rho suffice.
+    The Illinois variant of false position, in lockstep: superlinear on smooth pieces, never leaving the brackets.
     """
-    fa, fb = f(a) if fa is None else fa, f(b) if fb is None else fb
-    if fa >= 0 or fb <= 0:
-        return a if fa >= 0 else b
-    side = 0
-    while b - a > ROOT_TOLERANCE * max(1.0, abs(a)):
-        c = (a * fb - b * fa) / (fb - fa)
-        c = min(max(c, a + (b - a) * 1e-3), b - (b - a) * 1e-3)  # a step of the bracket at least
-        fc = f(c)
-        if fc == 0:
-            return c
-        if fc < 0:
-            a, fa = c, fc
-            fb = fb / 2 if side == -1 else fb
-            side = -1
-        else:
-            b, fb = c, fc
-            fa = fa / 2 if side == 1 else fa
-            side = 1
-    return b
-
-
-def _mu_min_excess(r: float, hi: float, bound: float) -> float:
-    return exact_mu_min(r, hi) - bound * (1 - SPEC_TOLERANCE)
-
-
-def _mu_max_shortfall(r: float, hi: float, bound: float) -> float:
-    return (1 + SPEC_TOLERANCE) / bound - float(point_formula_indices(r, hi)[1])
+    a, b = np.array(a, dtype=float), np.array(b, dtype=float)
+    every = np.arange(a.size)
+    fa, fb = f(a, every), f(b, every)
+    root = np.where(fa >= 0, a, np.where(fb <= 0, b, np.nan))
+    side = np.zeros(a.size, dtype=int)
+    active = np.isnan(root)
+    while active.any():
+        k = every[active]
+        c = (a[k] * fb[k] - b[k] * fa[k]) / (fb[k] - fa[k])
+        c = np.clip(c, a[k] + (b[k] - a[k]) * 1e-3, b[k] - (b[k] - a[k]) * 1e-3)  # a step of the bracket at least
+        fc = f(c, k)
+        left = fc < 0
+        fb[k] = np.where(left & (side[k] == -1), fb[k] / 2, np.where(left, fb[k], fc))
+        fa[k] = np.where(~left & (side[k] == 1), fa[k] / 2, np.where(left, fc, fa[k]))
+        a[k], b[k] = np.where(left, c, a[k]), np.where(left, b[k], c)
+        side[k] = np.where(left, -1, 1)
+        done = (fc == 0) | (b[k] - a[k] <= ROOT_TOLERANCE * np.maximum(1.0, np.abs(a[k])))
+        root[k[done]] = np.where(fc[done] == 0, c[done], b[k[done]])
+        active[k[done]] = False
+    return root
 
 
 def fig10_one_sided(bounds: Array) -> OneSidedLimits:
-    """Fig. 10: (rho_min, rho_max) against the bound b, for mu_min >= b and for mu_max <= 1/b."""
+    """Fig. 10: (rho_min, rho_max) against the bound b, for mu_min >= b and for mu_max <= 1/b (all bounds at once)."""
     b = np.asarray(bounds, dtype=float)
-    lower, upper = np.empty((2, b.size)), np.empty((2, b.size))
-    for k, m in enumerate(b):
-        hi = qaxis_limits(mu_min=float(m), mu_max=1e12).rho_max
-        lower[:, k] = _smallest(partial(_mu_min_excess, hi=hi, bound=float(m)), lower[0, k - 1] if k else None), hi
-        hi = qaxis_limits(mu_min=1e-12, mu_max=float(1 / m)).rho_max
-        upper[:, k] = _smallest(partial(_mu_max_shortfall, hi=hi, bound=float(m))), hi
-    return OneSidedLimits(b, (lower[0], lower[1]), (upper[0], upper[1]))
+    hi_low = np.array([qaxis_limits(mu_min=float(m), mu_max=1e12).rho_max for m in b])
+    hi_high = np.array([qaxis_limits(mu_min=1e-12, mu_max=float(1 / m)).rho_max for m in b])
+
+    def mu_min_excess(x: Array, k: NDArray[np.int_]) -> Array:
+        return exact_mu_min(x, hi_low[k]) - b[k] * (1 - SPEC_TOLERANCE)
+
+    def mu_max_shortfall(x: Array, k: NDArray[np.int_]) -> Array:
+        return (1 + SPEC_TOLERANCE) / b[k] - np.asarray(point_formula_indices(x, hi_high[k])[1])
+
+    return OneSidedLimits(b, (_smallest(mu_min_excess, b.size), hi_low), (_smallest(mu_max_shortfall, b.size), hi_high))
 
 
-def _smallest(f: Callable[[float], float], near: float | None = None) -> float:
-    """The root of f, increasing in rho_min on ]0, 1[, bracketed first at POINT_FORMULA_EXACT_FROM (closed forms above),
-    then, below it, at `near` (the root for the previous bound, close by) when given."""
-    split = POINT_FORMULA_EXACT_FROM
-    at_split = f(split)
-    if at_split < 0:
-        return increasing_root(f, split, 1.0 - EDGE, fa=at_split)
-    if near is not None and EDGE < near < split:
-        at_near = f(near)
-        return increasing_root(f, near, split, at_near, at_split) if at_near < 0 else increasing_root(f, EDGE, near, fb=at_near)
-    return increasing_root(f, EDGE, split, fb=at_split)
+def _smallest(f: Callable[[Array, NDArray[np.int_]], Array], n: int) -> Array:
+    """The roots of the n functions f (increasing in rho_min on ]0, 1[), bracketed first at POINT_FORMULA_EXACT_FROM:
+    above it the indices are closed forms, below it searched."""
+    split = np.full(n, POINT_FORMULA_EXACT_FROM)
+    above = f(split, np.arange(n)) < 0
+    return increasing_roots(f, np.where(above, split, EDGE), np.where(above, 1.0 - EDGE, split))

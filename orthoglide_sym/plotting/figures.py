@@ -34,7 +34,7 @@ _PYPLOT: ContextVar[bool] = ContextVar("pyplot", default=True)
 # --draft: coarser parameters for each figure (for tests too), every curve still smooth; the defaults are the functions' own
 DRAFT: dict[str, dict[str, Any]] = {
     "fig3": {"n": 121}, "fig5": {"n": 120}, "fig6": {"n": 120}, "fig7": {"n": 120},
-    "fig9a": {"fine": (81, 51), "searched": (4, 5)}, "fig9b": {"fine": (81, 51)}, "fig10": {"n": 20}, "fig11a": {"n": 120}, "fig11b": {"n": 120},
+    "fig9a": {"fine": (81, 51), "searched": (5, 8)}, "fig9b": {"fine": (81, 51)}, "fig10": {"n": 20}, "fig11a": {"n": 120}, "fig11b": {"n": 120},
 }
 
 OFF_COLOUR = "#fde0dd"  # Fig. 9a: where the paper's point formula misses the exact mu_min
@@ -185,7 +185,7 @@ MU_MIN_LEVELS = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
 MU_MAX_LEVELS = [1.2, 1.5, 2, 3, 5, 10]
 
 
-def fig9a(ax: Axes | None = None, *, fine: tuple[int, int] = (161, 101), searched: tuple[int, int] = (7, 11)) -> Figure:
+def fig9a(ax: Axes | None = None, *, fine: tuple[int, int] = (161, 101), searched: tuple[int, int] = (10, 21)) -> Figure:
     """Fig. 9a: the exact mu_min over W_rho on the (rho_min, rho_max) rectangle; shaded where the point formula (27) is off.
 
     `fine`: rho_min x rho_max samples of the closed forms; `searched`: those below rho_RQ, each a search over W_rho.
