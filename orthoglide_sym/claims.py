@@ -10,7 +10,8 @@ from typing import Any
 
 from .render import table_html
 
-VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending")
+VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "definition")
+"""Every verdict of the record, in the order of the summaries; "definition" marks what the paper defines rather than claims."""
 STATEMENTS = ("paper", "derived", "corrected")  # the fields with a typeset form, `<field>_math`
 
 

@@ -21,8 +21,8 @@ from . import criteria
 from .criteria import Criterion
 from .errors import InfeasibleDesignError
 from .extremes import Box, search
-from .generated import critical_points as _cp
 from .generated import global_indices as _gi
+from .generated import strategies as _gs
 from .indices import is_singular
 from .qaxis import QAxisLimits, limits_for
 from .render import table_html
@@ -50,32 +50,6 @@ def criterion(**given: Any) -> Criterion:
     spec = criteria.criterion(**given)
     limits_for(spec)
     return spec
-
-
-# ------------------------------------------------------------------------------------------- geometry
-
-
-def cube_joint_range(p_min: float, p_max: float) -> tuple[float, float]:
-    """Joint values spanned by the cube [p_min, p_max]^3 (p_min <= 0 <= p_max), eq. (39) generalised.
-
-    The smallest, p_min + sqrt(1 - 2 max(p_min^2, p_max^2)), is at a vertex next to Q-; the largest,
-    p_max + 1, at the face point S+ of the cube (the other two coordinates 0).
-    """
-    m = max(p_min**2, p_max**2)
-    return p_min + float(np.sqrt(1.0 - 2.0 * m)), p_max + 1.0
-
-
-def largest_cube(rho_min: float, rho_max: float) -> tuple[float, float]:
-    """The largest cube inside W_rho (Proposition 2): p_max = rho_max - 1 and the smallest p_min it allows.
-
-    With |p_min| >= p_max the binding vertex is Q-, p_min = p(Q-) of eq. (17); otherwise the vertex
-    (p_min, p_max, p_max) binds, p_min = rho_min - sqrt(1 - 2 p_max^2).
-    """
-    p_max = rho_max - 1.0
-    p_min = float(_cp.q_point_coordinate(rho_min))
-    if -p_min < p_max:
-        p_min = rho_min - float(np.sqrt(1.0 - 2.0 * p_max**2))
-    return p_min, p_max
 
 
 def bisect_monotone(ok: Callable[[float], bool], bad: float, good: float) -> float:
@@ -236,11 +210,11 @@ def unit_limits(strategy: int, spec: Criterion) -> tuple[float, float, float, fl
 def stage_one(strategy: int, spec: Criterion, q: QAxisLimits, joint_space: tuple[float, float] | None) -> Unit:
     """A strategy's unit limits from the Q-axis limits q (strategy 3 of general bounds: from `joint_space_limits`)."""
     if strategy == 1:
-        # cube with vertices Q+, Q-; joint limits widened to contain it, eq. (39)
+        # cube with vertices Q+, Q-; joint limits widened to the range it spans, eq. (39)
         p_min, p_max = q.p_min, q.p_max
-        rho_min, rho_max = cube_joint_range(p_min, p_max)
-        # the software limit of Section 6 (the cube reaches 3 rho(Q+) at Q+), tried where W_rho is singular
-        sum_max = 3.0 * q.rho_max if is_singular(Box(rho_min, rho_max)) else None
+        rho_min, rho_max = (float(v) for v in _gs.cube_joint_range(p_min, p_max))
+        # the software limit of Section 6 (the joint sum at Q+), tried where W_rho is singular
+        sum_max = float(_gs.software_joint_sum_limit(q.rho_max)) if is_singular(Box(rho_min, rho_max)) else None
         return Unit(rho_min, rho_max, p_min, p_max, sum_max)
     if strategy == 2:
         rho_min, rho_max = q.rho_min, q.rho_max
@@ -250,7 +224,7 @@ def stage_one(strategy: int, spec: Criterion, q: QAxisLimits, joint_space: tuple
     else:
         assert joint_space is not None
         rho_min, rho_max = joint_space
-    p_min, p_max = largest_cube(rho_min, rho_max)
+    p_min, p_max = (float(v) for v in _gs.largest_cube(rho_min, rho_max))  # Proposition 2
     return Unit(rho_min, rho_max, p_min, p_max, None)
 
 

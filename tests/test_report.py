@@ -131,13 +131,15 @@ def test_report_without_figures_has_summary_errata_and_one_entry_per_claim(tmp_p
 
 def test_every_verdict_and_method_of_the_record_is_rendered(monkeypatch):
     """A verdict or method the report has not seen before is shown like the others, counted in the summary."""
-    new = dict(claims.claims()[0], id="eq1-definition", verdict="definition", method="definition", title="A new kind of claim")
+    new = dict(claims.claims()[0], id="eq1-survey", verdict="surveyed", method="survey", title="A new kind of claim")
     monkeypatch.setattr(claims, "claims", lambda: claims.Claims([*claims.record()["claims"], new]))
     doc = report.document()
     md, page = render.markdown(doc), render.html(doc)
-    assert "| **definition** | 1 |" in md and '<a id="eq1-definition"></a>' in md and "**definition** (definition)" in md
-    badge = f'<span class="badge" style="--tone: {render.OTHER_TONE}">definition</span>'
-    assert page.count(badge) == 2 and '<span class="method">definition</span>' in page  # in the summary and in the claim
+    assert "| **surveyed** | 1 |" in md and '<a id="eq1-survey"></a>' in md and "**surveyed** (survey)" in md
+    badge = f'<span class="badge" style="--tone: {render.OTHER_TONE}">surveyed</span>'
+    assert page.count(badge) == 2 and '<span class="method">survey</span>' in page  # in the summary and in the claim
+    for verdict in claims.VERDICTS:  # the record's own verdicts, each in the summary
+        assert f">{verdict}</span></td><td>" in page
 
 
 def test_report_embeds_every_figure(tmp_path, capsys):

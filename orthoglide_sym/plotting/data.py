@@ -25,7 +25,7 @@ from ..indices import point_formula_indices
 from ..qaxis import qaxis_limits
 
 Array = NDArray[np.float64]
-SQRT_3_2 = float(np.sqrt(1.5))
+SQRT_3_2 = _gi.RHO_MAX_REGULAR  # the flat singularity P2 on the Q-axis: W_rho is regular below it
 # the paper's figures, in its order, with the captions of the report
 CAPTIONS = {
     "fig3": "Fig. 3: the singularity-free workspace W₀, two plane sections through the Q-axis",
@@ -56,7 +56,7 @@ def workspace_margin(p: Array) -> Array:
     the margin is the smaller of 1 - |p|^2 and minus the numerator of det J^-1 (eq. 6), whose sign is the mode,
     with the joint values of branch (+,+,+), eq. (3). Outside the cylinders C_L only the first term counts.
     """
-    ball = 1.0 - np.sum(p**2, axis=-1)
+    ball = _gk.sphere_margin(*np.moveaxis(p, -1, 0), 1.0)
     with np.errstate(invalid="ignore"):
         rho = _gk.inverse_kinematics(*np.moveaxis(p, -1, 0), 1.0, 1, 1, 1)
         numerator = _gj.parallel_singularity_numerator(*np.moveaxis(p, -1, 0), *rho)  # eq. (6)
@@ -89,12 +89,18 @@ class WorkspaceSlice:
         return np.asarray(self.margin > 0, dtype=bool)
 
 
+def _unit(v: tuple[float, float, float]) -> tuple[float, float, float]:
+    a, b, c = np.asarray(v) / np.linalg.norm(v)
+    return float(a), float(b), float(c)
+
+
 def fig3_slices(n: int = 201) -> list[WorkspaceSlice]:
     """Fig. 3 as two plane sections of W0 through the Q-axis: with the z-axis (x = y), and with (1, -1, 0)."""
     s = np.linspace(-1.0, 1.0, n)
-    planes = [("plane x = y", (2**-0.5, 2**-0.5, 0.0), (0.0, 0.0, 1.0)),
-              ("plane of the Q-axis and (1, −1, 0)", (3**-0.5,) * 3, (2**-0.5, -(2**-0.5), 0.0))]
-    table1 = {"P1": -(3**-0.5), "O": 0.0, "P2": 6**-0.5}  # Q-axis coordinate p of p = (p, p, p)
+    planes = [("plane x = y", _unit((1.0, 1.0, 0.0)), (0.0, 0.0, 1.0)),
+              ("plane of the Q-axis and (1, −1, 0)", _unit((1.0, 1.0, 1.0)), _unit((1.0, -1.0, 0.0)))]
+    flat, parallel = _gj.QAXIS_SINGULAR_CHI  # Table 1's P2 and P1; O is the isotropic point chi = 0
+    table1 = {name: float(_gj.qaxis_p_from_chi(c, 1.0)) for name, c in (("P1", parallel), ("O", 0.0), ("P2", flat))}  # p of (p, p, p)
     slices = []
     for name, u, v in planes:
         a, b = np.meshgrid(s, s)
