@@ -28,6 +28,7 @@ ALLOWED = {
     ("workspace.py", "_directions"): "the quadrature's unit directions: sin of the polar angle from its cosine",
     ("workspace.py", "_ray_volumes"): "volume of the ball of radius r as a fraction of the unit ball, r^3",
     ("workspace.py", "volume"): "the quadrature grid: n x 2n directions for the requested number of samples",
+    ("plotting/figures.py", "_label_positions"): "distances in axes coordinates between the places of contour labels (their layout)",
 }
 
 
