@@ -22,6 +22,7 @@ from . import jacobian, kinematics, printed
 from .claims import Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, bar, chi, constraint_equations, px, py, pz, rx, ry, rz
+from .typeset import Prose
 
 SECTION_W, SECTION_COND, SECTION_LAMBDA = "4.1", "4.2", "4.3"
 Delta, delta, lam, phi = printed.Delta, printed.delta, printed.lam, printed.phi
@@ -283,8 +284,8 @@ def _eq9() -> Claim:
             f"(where rho_x = 0). On the Q-axis 1 - det J^-1 = {text(excess)} > 0 for chi in (-1/2, 1) except chi = 0 "
             "(sympy.solve_univariate_inequality), so the claim holds there"
         ),
-        corrected=f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
-        f"(= 1 on the coordinate axes, {text(1 + quadratic)} + O(|p|^3) near p0)",
+        corrected=Prose(f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
+                   "(= 1 on the coordinate axes, ", 1 + quadratic, " + O(|p|^3) near p0)"),
     )
 
 
@@ -344,7 +345,7 @@ def _condition_claims() -> Iterator[Claim]:
         SECTION_COND,
         "On the Q-axis cond(J^-1) is the ratio of the largest to the smallest eigenvalue of J^-1",
         "along the Q-axis the inverse Jacobian is symmetrical; cond = ratio of the largest to the smallest eigenvalue",
-        f"J^-1(chi) = {text(M)}; eigenvalues {text([v for v, _, _ in eigen])}",
+        Prose("J^-1(chi) = ", M, "; eigenvalues ", sp.Tuple(*[v for v, _, _ in eigen])),
         holds=M == M.T and positive,
         method="symbolic",
         evidence=(
@@ -525,8 +526,8 @@ def _eq15() -> Claim:
         SECTION_LAMBDA,
         "On the Q-axis lambda_1 = 1 + 2chi has its eigenvector along the axis, lambda_{2,3} = 1 - chi across it",
         "lambda_1 = 1 + 2chi: eigenvector along the Q-axis; lambda_{2,3} = 1 - chi: eigenvectors perpendicular to it",
-        f"eigenvectors of {text(axial)}: {text(list(v_axial))}; of {text(transverse)}: {text(list(v_transverse))}; "
-        f"transmission factors (15) {text(qaxis_transmission_factors())}",
+        Prose("eigenvectors of ", axial, ": ", sp.Tuple(*v_axial), "; of ", transverse, ": ", sp.Tuple(*v_transverse),
+              "; transmission factors (15) ", sp.Tuple(*qaxis_transmission_factors())),
         holds=along and across,
         method="symbolic",
         evidence=(

@@ -25,6 +25,7 @@ from .generated import global_indices as _gi
 from .generated import strategies as _gs
 from .indices import is_singular
 from .qaxis import QAxisLimits, limits_for
+from .render import table_html
 from .sweeps import Scalar, Sweep, broadcast
 from .validate import MAX_LENGTH, integer, label, length
 
@@ -182,6 +183,12 @@ class Design:
     def records(self) -> list[dict[str, Scalar]]:
         """One flat row a strategy: the cube, the bounds, then `StrategyDesign.record`."""
         return [{"cube": self.cube, **self.spec.to_dict(), **s.record()} for s in self.strategies]
+
+    def _repr_html_(self) -> str:
+        """Jupyter's display: `records` as a table, one row per strategy (lengths in the unit of the cube)."""
+        rows = self.records()
+        caption = f"Designs for a cube of edge {self.cube:g}, {self.spec.describe()} (lengths in the unit of the cube)"
+        return table_html(caption, list(rows[0]), [list(r.values()) for r in rows])
 
 
 class Unit(NamedTuple):

@@ -18,7 +18,7 @@ from ..errors import OrthoglideError
 from .support import Parser, UsageError
 
 # in the order of the paper
-SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures")
+SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures", "notebooks")
 
 
 def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
