@@ -24,6 +24,7 @@ from . import cube, dexterity, jacobian, kinematics, numeric, printed, ranges
 from .claims import Claim, check_equal, compare, definition, rounds_to, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, chi
+from .typeset import Prose
 
 SECTION = "5.2"
 r, mu = printed.r, printed.mu
@@ -547,7 +548,7 @@ def _neighbourhood_claims() -> Iterator[Claim]:
             derived,
             holds=same.equal,
             method=same.method if same.equal else negated.method,
-            corrected=f"{name} = {text(derived)} = -(printed form)" if negated.equal else f"{name} = {text(derived)}",
+            corrected=Prose(sp.Symbol(name), " = ", derived, " = -(printed form)" if negated.equal else ""),
             evidence=(
                 "root of rho(chi)^2 = rho^2 through chi = 0 at rho = 1, regularised by the conjugate; "
                 f"printed vs derived: {same.evidence}; printed vs minus derived: {negated.evidence}. "

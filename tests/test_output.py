@@ -175,6 +175,15 @@ def test_without_matplotlib_nothing_is_created(tmp_path, argv):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_notebooks_check_their_targets_before_running_any(tmp_path):
+    (tmp_path / "section2_kinematics.ipynb").mkdir()
+    with mock.patch("orthoglide_sym.notebooks.execute", side_effect=AssertionError("ran")):
+        code, out, err = cli("notebooks", "--out", str(tmp_path), "--only", "section2")
+        assert code == 2 and one_error_line(err, "--out", "section2_kinematics.ipynb", "a folder")
+        code, out, err = cli("notebooks", "--out", str(tmp_path / "new"), "--only", "section9")
+        assert code == 2 and one_error_line(err, "--only") and not (tmp_path / "new").exists()
+
+
 KILLED_AT_THE_RENAME = """
 import os, signal, sys
 from pathlib import Path

@@ -9,6 +9,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..plotting.data import CAPTIONS
+from ..progress import bar
 from ..validate import show
 from .support import command, output_folder, print_paths, runs
 
@@ -28,10 +29,11 @@ def files(figures: ModuleType, only: str | None) -> list[str]:
     return [f"{name}.{fmt}" for name in figures.FIGURES if only in (None, name) for fmt in figures.FORMATS]
 
 
-def draw(figures: ModuleType, folder: Path, only: str | None, draft: bool) -> list[Path]:
-    """Draw the figures (or only `only`) into `folder`, checked by `output_folder`; the paths written."""
+def draw(figures: ModuleType, folder: Path, only: str | None, draft: bool, label: str = "figures") -> list[Path]:
+    """Draw the figures (or only `only`) into `folder`, checked by `output_folder`, with a progress bar on a
+    terminal; the paths written."""
     try:
-        written: list[Path] = figures.write_figures(folder, only, figures.DRAFT if draft else figures.FINE)
+        written: list[Path] = figures.write_figures(folder, only, draft, progress=bar(label, quiet=False))
         return written
     except OSError as exc:
         raise InputError(f"--out: cannot write to {show(str(folder))}: {exc.strerror or exc}") from None

@@ -21,7 +21,7 @@ def run(args: argparse.Namespace) -> None:
     out = output_folder("--out", args.out, [*PAGES, *(f"figures/{name}" for name in ([] if figures is None else files(figures, None)))])
     names: list[str] = []
     if figures is not None:
-        names = sorted({p.stem for p in draw(figures, out / "figures", None, args.draft)}, key=list(CAPTIONS).index)
+        names = sorted({p.stem for p in draw(figures, out / "figures", None, args.draft, "report")}, key=list(CAPTIONS).index)
     try:
         paths = write_report(out, names)
     except OSError as exc:
