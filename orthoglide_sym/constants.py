@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING
 
 from .errors import InputError
 from .generated import global_indices as _gen
-from .validate import label
+from .validate import integer, label, show
 
 if TYPE_CHECKING:
     import mpmath
@@ -20,16 +20,15 @@ def value(name: str) -> mpmath.mpf:
     """The constant `name` as an mpmath number at the stored precision."""
     import mpmath  # here: the commands that need no constant start without it
 
-    if name not in _gen.CONSTANTS:
-        raise InputError(f"{label('name')} must be one of the constants {', '.join(_gen.CONSTANTS)}; got {name!r}")
+    if not isinstance(name, str) or name not in _gen.CONSTANTS:  # `in` would compare an array element-wise
+        raise InputError(f"{label('name')} must be one of the constants {', '.join(_gen.CONSTANTS)}; got {show(name)}")
     with mpmath.workdps(STORED_DIGITS + 5):
         return mpmath.mpf(getattr(_gen, name))
 
 
 def constants(digits: int = 30) -> dict[str, str]:
     """Every named constant as a decimal string of `digits` significant digits (1 to 60)."""
-    if isinstance(digits, bool) or not isinstance(digits, int) or not 1 <= digits <= STORED_DIGITS:
-        raise InputError(f"{label('digits')} must be an integer from 1 to {STORED_DIGITS}, got {digits!r}")
+    digits = integer("digits", digits, 1, STORED_DIGITS)
     import mpmath
 
     with mpmath.workdps(STORED_DIGITS + 5):

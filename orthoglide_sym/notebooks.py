@@ -15,6 +15,7 @@ from typing import Any
 
 from .atomic import write_atomic
 from .errors import InputError, OrthoglideError
+from .validate import show
 
 SOURCE = Path(__file__).resolve().parent.parent / "notebooks"  # in a source checkout
 TIMEOUT = 300  # seconds a cell may take
@@ -30,6 +31,14 @@ def sources(folder: Path = SOURCE) -> list[Path]:
     if not found:
         raise InputError(f"no notebooks in {str(folder)!r}: they are in the source repository (notebooks/), not in the installed package")
     return found
+
+
+def selected(folder: Path = SOURCE, only: str | None = None) -> list[Path]:
+    """The notebooks of `folder`, or the one whose name starts with `only`; InputError naming --only if none does."""
+    chosen = [p for p in sources(folder) if only is None or p.stem.startswith(only)]
+    if not chosen:
+        raise InputError(f"--only: no notebook named {show(only)}; there are {', '.join(p.stem for p in sources(folder))}")
+    return chosen
 
 
 def execute(path: Path, cwd: Path | None = None) -> Any:
@@ -55,9 +64,7 @@ def write_notebooks(out: Path, only: str | None = None, folder: Path = SOURCE,
     """Execute every notebook of `folder` (or the one whose name starts with `only`) into out/NAME.ipynb."""
     import nbformat
 
-    chosen = [p for p in sources(folder) if only is None or p.stem.startswith(only)]
-    if not chosen:
-        raise InputError(f"--only: no notebook named {only!r}; there are {', '.join(p.stem for p in sources(folder))}")
+    chosen = selected(folder, only)
     written = []
     for k, path in enumerate(chosen):
         if progress:

@@ -1,4 +1,4 @@
-"""Fuzzing the command line (issue "Hardening"): every subcommand meets bad input with exit status 2 and one
+"""Fuzzing the command line: every subcommand meets bad input with exit status 2 and one
 line on stderr naming the argument, never a traceback; exit 0 prints no NaN; pinned outputs are deterministic.
 
 Every run happens in a fresh temporary folder (so that --out and --record write nowhere else), with the slow
@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 
-ROOT = os.geteuid() == 0  # chmod does not stop root from writing
+ROOT = os.geteuid() == 0  # chmod does not stop root from writing: see read_only
 NAN = re.compile(r"\bnan\b", re.IGNORECASE)
 
 # Valid command lines: a head and (key, value) slots. A key is an option, or P1..P3 / RHO1..RHO3 for the
@@ -41,7 +41,7 @@ VALID = {
     "indices": (["indices", "--json"], [("--rho-min", "0.5"), ("--rho-max", "1.2"), ("--L", "1")]),
     "constants": (["constants"], [("--digits", "12")]),
     "workspace volume": (["workspace", "volume", "--quiet"],
-                         [("--samples", "32"), ("--mu-min", "0.5"), ("--mu-max", "2"), ("--method", "rays")]),
+                         [("--samples", "32"), ("--mu-min", "0.5"), ("--mu-max", "2"), ("--method", "rays"), ("--seed", "7")]),
     "certify": (["certify", "--quiet"], [("--what", "constants")]),
     "certify --record": (["certify", "--quiet", "--what", "all"], [("--record", "certificate.json")]),
     "design --mu": (["design"], [("--cube", "200"), ("--mu", "0.5"), ("--strategy", "1")]),
@@ -59,7 +59,10 @@ SLOW = ["design --mu", "design --mu-min", "design --manipulability", "design --c
 
 HOSTILE = ["nan", "NaN", "inf", "-inf", "Infinity", "-1", "0", "-0.0", "1e308", "-1e308", "1e309", "1e-320", "5e-324",
            "1e-20", "1e160", "abc", "", " ", "1/2", "__import__('os')", "0x10", "١", "1_000", " 1 ", "+", "-", "1e",
-           "--json", "2", "0.5", "1e6", "0.999999999", "1.0000001", "9" * 5000]
+           "--json", "2", "0.5", "1e6", "0.999999999", "1.0000001", "9" * 5000, "x" * 5000,
+           "٠.٥", "١٢", "１", "０.５", "²", "1\u00a0", "\u20031", "𝟏"]  # digits of other scripts, and Unicode spaces
+MESSAGE_LIMIT = 300
+"""Longest error line: a long value is cut (validate.cut), never repeated in full."""
 TEXT = st.text(st.characters(blacklist_characters="\x00"), max_size=8).filter(lambda v: not v.startswith("-"))
 
 
@@ -128,15 +131,14 @@ def sandbox():
 
 
 def run(argv, *, layout=None):
-    """(status, stdout, stderr, files written) of the command in a sandbox; no Python warning may reach the user."""
+    """(status, stdout, stderr, files written) of the command in a sandbox; no Python warning may reach the user.
+    `layout(sandbox)`, a context manager, prepares the sandbox for the run and undoes its changes after."""
     out, err = io.StringIO(), io.StringIO()
     with sandbox() as tmp, warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        if layout:
-            layout(tmp)
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        with layout(tmp) if layout else contextlib.nullcontext(), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             code = main(argv)
-        files = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file())
+            files = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file())
     shown = [f"{w.category.__name__}: {w.message}" for w in caught if not issubclass(w.category, (DeprecationWarning, PendingDeprecationWarning))]
     assert not shown, f"{argv}: warnings reach stderr: {shown[:3]}"
     assert code in (0, 2), f"{argv}: exit status {code}"
@@ -164,6 +166,7 @@ def check(argv, culprit=None, *, layout=None):
     else:
         assert out == "", argv
         assert err.startswith("orthoglide: error: ") and err.endswith("\n") and err.count("\n") == 1, (argv, err)
+        assert len(err) <= MESSAGE_LIMIT, f"{argv}: a message of {len(err)} characters: {err[:200]}"
         assert culprit is None or named(culprit, err), f"{argv}: the message does not name {culprit}: {err}"
         assert any(NAN.search(a) for a in argv) or not NAN.search(err), (argv, err)
     return code, out, err, files
@@ -176,6 +179,28 @@ def test_the_base_command_lines_are_valid(base):
     if base in ("report", "figures"):
         assert set(out.splitlines()) == ({"out/report.md", "out/report.html"} if base == "report" else {"out/fig5.png", "out/fig5.svg"})
     assert ("certificate.json" in files) == (base == "certify --record")
+
+
+OTHER_DIGITS = {"Arabic-Indic": "٠١٢٣٤٥٦٧٨٩", "fullwidth": "０１２３４５６７８９", "Devanagari": "०१२३४५६७८९"}
+NUMERIC_SLOTS = [(b, k) for b in VALID for k, v in VALID[b][1] if re.fullmatch(r"-?[0-9.]+", v)]
+
+
+@pytest.mark.parametrize("script", OTHER_DIGITS)
+@pytest.mark.parametrize("base, key", NUMERIC_SLOTS, ids=[f"{b}-{k}" for b, k in NUMERIC_SLOTS])
+def test_digits_of_other_scripts_are_refused_in_every_number(base, key, script):
+    """float() and int() read '١' as 1; the command line reads ASCII numbers only, everywhere (found: `ik ١ ٠ ٠`
+    was accepted while `--strategy ١` was refused)."""
+    value = dict(VALID[base][1])[key].translate(str.maketrans("0123456789", OTHER_DIGITS[script]))
+    code, *_ = check(argv_of(base, replace={key: value}), key)
+    assert code == 2
+
+
+def test_a_long_value_is_cut_in_the_message():
+    """Found: a 5000-character value was repeated in full in the error line (argparse's and ours)."""
+    for argv in (["ik", "9" * 5000, "0", "0"], ["certify", "--what", "x" * 5000], ["ik", "0", "0", "0", "--bogus" + "y" * 5000],
+                 ["sensitivity", "--offset", "1", "--joints", "x" * 5000]):
+        _, _, err, _ = check(argv)
+        assert len(err) <= 200 and "..." in err, err
 
 
 def test_names_are_found_as_words_only():
@@ -279,12 +304,43 @@ def test_an_unwritable_output_folder_exits_2_naming_out(command, folder):
     assert all(p.startswith(folder + "/") for p in out.splitlines())
 
 
-@pytest.mark.skipif(ROOT, reason="root writes into read-only folders")
-@pytest.mark.parametrize("command", WRITERS)
+@contextlib.contextmanager
+def read_only(folder):
+    """`folder` made read-only for this process, and back: chmod for a user; for root, whom chmod does not
+    stop (as in CI), the immutable attribute (chattr +i) or else a read-only bind mount. A probe write must fail."""
+    if not ROOT:
+        folder.chmod(0o555)
+        undo = [["chmod", "755", str(folder)]]
+    elif subprocess.run(["chattr", "+i", str(folder)], capture_output=True).returncode == 0:
+        undo = [["chattr", "-i", str(folder)]]
+    elif subprocess.run(["mount", "--bind", str(folder), str(folder)], capture_output=True).returncode == 0:
+        undo = [["umount", str(folder)]]
+        if subprocess.run(["mount", "-o", "remount,bind,ro", str(folder)], capture_output=True).returncode != 0:
+            subprocess.run(undo[0], check=True)
+            pytest.skip("root, and neither chattr +i nor a read-only bind mount is allowed here")
+    else:
+        pytest.skip("root, and neither chattr +i nor a read-only bind mount is allowed here")
+    try:
+        with pytest.raises(OSError):
+            (folder / "probe").write_text("x")  # the folder really is read-only for the command
+        yield folder
+    finally:
+        for command in undo:
+            subprocess.run(command, check=True)
+
+
+def read_only_layout(tmp):
+    (tmp / "ro").mkdir()
+    return read_only(tmp / "ro")
+
+
+@pytest.mark.parametrize("command", WRITERS + [["certify", "--quiet", "--what", "all"]])
 @pytest.mark.parametrize("folder", ["ro", "ro/sub"])
 def test_a_read_only_output_folder_exits_2_naming_out(command, folder):
-    code, *_ = check([*command, "--out", folder], "--out", layout=lambda tmp: (tmp / "ro").mkdir(mode=0o500))
-    assert code == 2
+    option = "--record" if command[0] == "certify" else "--out"
+    target = folder + "/certificate.json" if option == "--record" else folder
+    code, _, _, files = check([*command, option, target], option, layout=read_only_layout)
+    assert code == 2 and not [f for f in files if f.startswith("ro/")]
 
 
 def test_an_unwritable_record_is_refused_before_certifying():

@@ -10,6 +10,7 @@ import math
 from typing import Any
 
 from ..design import Design, Excess, Sweep, sweep
+from ..validate import show
 from .support import Parser, command, number, runs
 
 CRITERIA = ("mu", "transmission", "mu_min", "mu_max", "manipulability", "condition")
@@ -18,7 +19,7 @@ WIDTH = 100  # the text table fits this many columns
 
 def _strategy(text: str) -> int:
     if text not in ("1", "2", "3"):
-        raise argparse.ArgumentTypeError(f"expected 1, 2 or 3, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected 1, 2 or 3, got {show(text)}")
     return int(text)
 
 

@@ -6,14 +6,15 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from ..notebooks import SOURCE, write_notebooks
+from ..notebooks import SOURCE, selected, write_notebooks
 from ..progress import bar
-from .support import command, output_folder, runs
+from .support import command, output_folder, print_paths, runs
 
 
 def run(args: argparse.Namespace) -> None:
-    for path in write_notebooks(output_folder("--out", args.out), args.only, Path(args.source), bar("notebooks", quiet=False)):
-        print(path)
+    source = Path(args.source)
+    out = output_folder("--out", args.out, [f"{path.stem}.ipynb" for path in selected(source, args.only)])
+    print_paths(write_notebooks(out, args.only, source, bar("notebooks", quiet=False)))
 
 
 def register(sub: Any) -> None:

@@ -5,12 +5,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
+import sys
 from collections.abc import Callable, Iterable, Sequence
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from ..errors import InputError
-from ..validate import labelled
+from ..validate import cut, labelled, show
 
 if TYPE_CHECKING:
     from pathlib import Path
@@ -39,7 +41,7 @@ class Parser(argparse.ArgumentParser):
         return action
 
     def error(self, message: str) -> NoReturn:
-        raise UsageError(message)
+        raise UsageError(" ".join(map(cut, message.split(" "))))  # argparse repeats the values it refuses in full
 
 
 def command(sub: Any, name: str, summary: str, *, units: str, examples: Sequence[str]) -> Parser:
@@ -61,14 +63,26 @@ def runs(p: Parser, run: Callable[[argparse.Namespace], None], **names: str) -> 
 
 
 def number(text: str) -> float:
-    """A finite real, for argparse (no eval: float() only)."""
+    """A finite real written in ASCII, for argparse (no eval: float() only)."""
     try:
-        x = float(text)
+        x = float(_ascii(text))
     except ValueError:
         x = math.nan
     if not math.isfinite(x):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {show(text)}")
     return x
+
+
+def whole(text: str) -> int:
+    """An integer written in ASCII (int() only); ValueError otherwise."""
+    return int(_ascii(text))
+
+
+def _ascii(text: str) -> str:
+    """`text` if it is ASCII: float() and int() also read other scripts' digits ('١' is 1), which the command line refuses."""
+    if not text.isascii():
+        raise ValueError("not ASCII")
+    return text
 
 
 def emit(args: argparse.Namespace, data: dict[str, Any], text: str) -> None:
@@ -85,23 +99,32 @@ def sign(text: str) -> int:
         return 1
     if text in ("-", "-1"):
         return -1
-    raise argparse.ArgumentTypeError(f"expected + or -, got {text!r}")
+    raise argparse.ArgumentTypeError(f"expected + or -, got {show(text)}")
 
 
-def output_folder(option: str, text: str, sub: str | None = None) -> Path:
-    """The folder `text` (/ `sub`), created if need be; InputError naming `option` when it cannot be written."""
+def output_folder(option: str, text: str, files: Iterable[str]) -> Path:
+    """The folder `text`, ready for `files` (paths relative to it): every target checked before any is
+    written (see `atomic`), then the folders created; InputError naming `option` when one cannot be written."""
     import tempfile  # here, as below: the commands that write nothing start without them
     from pathlib import Path
 
-    if not text.strip():
-        raise InputError(f"{option} must name a folder, got {text!r}")
-    path = Path(text) / sub if sub else Path(text)
+    if not text.strip() or text == "-" or "\0" in text:
+        raise InputError(f"{option} must name a folder, got {show(text)}")
+    folder = Path(text)
+    targets = [folder / name for name in files]
+    for writable in {_nearest_existing(option, t.parent) for t in [folder / "_", *targets]}:
+        try:
+            tempfile.TemporaryFile(dir=writable).close()
+        except OSError as exc:
+            raise InputError(f"{option}: cannot write to the folder {show(str(writable))}: {exc.strerror or exc}") from None
+    for target in targets:
+        _check(option, target)
     try:
-        path.mkdir(parents=True, exist_ok=True)
-        tempfile.TemporaryFile(dir=path).close()
+        for parent in {t.parent for t in targets} | {folder}:
+            parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise InputError(f"{option}: cannot write to the folder {str(path)!r}: {exc.strerror or exc}") from None
-    return path
+        raise InputError(f"{option}: cannot create the folder {show(exc.filename or text)}: {exc.strerror or exc}") from None
+    return folder
 
 
 def output_file(option: str, text: str) -> Path:
@@ -109,11 +132,41 @@ def output_file(option: str, text: str) -> Path:
     import tempfile
     from pathlib import Path
 
+    if not text.strip() or "\0" in text:
+        raise InputError(f"{option} must name a file, got {show(text)}")
     path = Path(text)
     try:
-        if not text.strip() or path.is_dir():
-            raise InputError(f"{option} must name a file, got {text!r}")
         tempfile.TemporaryFile(dir=path.parent).close()
     except OSError as exc:
-        raise InputError(f"{option}: cannot write to the folder of {text!r}: {exc.strerror or exc}") from None
+        raise InputError(f"{option}: cannot write to the folder of {show(text)}: {exc.strerror or exc}") from None
+    _check(option, path)
     return path
+
+
+def _check(option: str, target: Path) -> None:
+    """InputError naming `option` unless `target` is absent or a regular file (atomic.check_target)."""
+    from ..atomic import check_target
+
+    try:
+        check_target(target)
+    except OSError as exc:
+        raise InputError(f"{option}: cannot write {show(str(target))}: {exc.strerror or exc}") from None
+
+
+def _nearest_existing(option: str, path: Path) -> Path:
+    """The deepest existing folder on the way to `path`; InputError if a file blocks the way."""
+    while not os.path.lexists(path) and path != path.parent:
+        path = path.parent
+    if not os.path.isdir(path):
+        raise InputError(f"{option}: cannot write to the folder {show(str(path))}: it is not a folder")
+    return path
+
+
+def print_paths(paths: Iterable[Path]) -> None:
+    """One path a line, as the file system spells it: a name the output's encoding lacks goes out as its bytes."""
+    text = "".join(f"{path}\n" for path in paths)
+    try:
+        sys.stdout.write(text)
+    except UnicodeEncodeError:  # e.g. the undecodable byte of a name, held as a lone surrogate
+        sys.stdout.flush()
+        sys.stdout.buffer.write(os.fsencode(text))
