@@ -4,6 +4,7 @@ Corollary as properties, checked by brute force (tests/bruteforce.py), not by th
 import io
 import json
 
+import mpmath
 import numpy as np
 import pandas as pd  # the test extra has it; the package never imports it
 import pytest
@@ -12,12 +13,55 @@ from hypothesis import strategies as st
 
 from orthoglide_sym import design as dz
 from orthoglide_sym.cli import main
+from orthoglide_sym.constants import value
 from orthoglide_sym.errors import InputError
 from orthoglide_sym.qaxis import limits_for, qaxis_limits
 
 from . import bruteforce as bf
+from . import mp_model
+from .binding import strategy1_cube_range
 
 mus = st.floats(0.2, 0.95)
+
+
+def _exact_table4():
+    """Table 4 (mu in [1/2, 2]) exactly: the unit limits (rho_min, rho_max, p_min, p_max) of each strategy, and the
+    transmission factors at the points where the ranges' ends are attained, by the 50-digit model of eq. (1)
+    (tests/mp_model.py).
+
+    The Q-axis ends chi1 = -1/4, chi2 = 1/2 (eq. 16 for [1/2, 2]) give Q+: rho = 5 sqrt(2)/6, p = sqrt(2)/6 and Q-:
+    rho = 1/sqrt(6), p = -1/sqrt(6) (eq. 7). Strategy 1: the cube [p(Q-), p(Q+)] and its joint range (39)
+    [p_min + sqrt(1 - 2 p_min^2), 1 + p_max]. Strategy 2: the joint box [rho(Q-), rho(Q+)] and its largest cube
+    (Proposition 2) [p_min, rho_max - 1], p_min the Q-axis point of rho_min (eq. 17: (r - sqrt(3 - 2r^2))/3).
+    Strategy 3: rho_max by (36a), 5 sqrt(2)/6, rho_min by (36b), max(Q-: 1/sqrt(6), R-: 1/sqrt(5)) = 1/sqrt(5), and
+    its cube as for strategy 2. Stage (ii) scales by L = c/(p_max - p_min).
+    """
+    with mpmath.workdps(50):
+        s2, s5, s6 = (mpmath.sqrt(v) for v in (2, 5, 6))
+        q_of = lambda r: (r - mpmath.sqrt(3 - 2 * r**2)) / 3  # eq. (17)
+        units = {1: (-1 / s6 + mpmath.sqrt(1 - 2 / mpmath.mpf(6)), 1 + s2 / 6, -1 / s6, s2 / 6),
+                 2: (1 / s6, 5 * s2 / 6, q_of(1 / s6), 5 * s2 / 6 - 1),
+                 3: (1 / s5, 5 * s2 / 6, q_of(1 / s5), 5 * s2 / 6 - 1)}
+        # strategy 2's W_rho (and strategy 1's, cut by its software limit): largest factor at R-, two joints at 1/sqrt(6)
+        r_minus = 1 / mp_model.singular_values(mp_model.r_point(1 / s6))[-1]
+        # strategy 3's cube: both ends at its vertex Q-, whose joints are all rho_min = 1/sqrt(5)
+        q_minus = mp_model.singular_values((1 / s5,) * 3)
+        return {k: tuple(map(float, u)) for k, u in units.items()}, float(r_minus), (float(1 / q_minus[0]), float(1 / q_minus[-1]))
+
+
+# R_MINUS = 2.1583123951777... (printed 2.16 in Section 6, 2.158 in Table 4); Q_MINUS_3 = (0.5182333987417..., 1.8685170918213...)
+# (printed 0.518, 1.869)
+UNIT_TABLE4, R_MINUS, Q_MINUS_3 = _exact_table4()
+MU_STAR = float(value("mu_star"))  # where the Q- and R- bounds of (36b) meet, 0.5387...
+EXACT = 1e-13  # the design's closed forms and searches at a vertex or a smooth extreme: a few roundings (measured below 1e-15)
+
+
+def _scaled(strategy, cube):
+    """Table 4's row of a strategy for a cube edge `cube`: L, rho_min, rho_max, delta_rho, p_min, p_max, c/delta_rho."""
+    rho_min, rho_max, p_min, p_max = UNIT_TABLE4[strategy]
+    L = cube / (p_max - p_min)
+    return {"L": L, "rho_min": rho_min * L, "rho_max": rho_max * L, "delta_rho": (rho_max - rho_min) * L, "p_min": p_min * L,
+            "p_max": p_max * L, "c_over_delta_rho": cube / ((rho_max - rho_min) * L)}
 
 
 def _unit(s):
@@ -31,15 +75,16 @@ def table4():
 
 
 def test_table4_numbers_come_out_of_the_design(table4):
-    printed = {1: (1.553, 0.634, 1.919, 1.285, 0.7782), 2: (1.704, 0.696, 2.009, 1.313, 0.7618), 3: (1.764, 0.789, 2.079, 1.290, 0.7752)}
+    """Every length of Table 4 and every transmission range, to the precision of the computation (the paper prints
+    three or four digits: claim table4)."""
     for s in table4.strategies:
-        got = (s.L, s.rho_min, s.rho_max, s.delta_rho, s.c_over_delta_rho)
-        for g, p in zip(got, printed[s.strategy]):
-            assert round(g, len(str(p).split(".")[1])) == pytest.approx(p, abs=1e-12), (s.strategy, got)
+        assert {k: getattr(s, k) for k in _scaled(s.strategy, 1.0)} == pytest.approx(_scaled(s.strategy, 1.0), rel=EXACT), s.strategy
     s1, s2, s3 = table4.strategies
     assert s1.joint_space_singular and s1.mu_joint_space is None
-    assert s2.mu_joint_space == pytest.approx((0.5, 2.1583124), abs=1e-6)
-    assert s3.mu_cube == pytest.approx((0.5182334, 1.8685171), abs=1e-6)
+    assert s1.mu_cube == pytest.approx((0.5, 2.0), rel=EXACT)  # Proposition 1: the bounds, at the vertices
+    assert s1.mu_joint_space_constrained == pytest.approx((0.5, R_MINUS), rel=EXACT)
+    assert s2.mu_cube == pytest.approx((0.5, 2.0), rel=EXACT) and s2.mu_joint_space == pytest.approx((0.5, R_MINUS), rel=EXACT)
+    assert s3.mu_cube == pytest.approx(Q_MINUS_3, rel=EXACT) and s3.mu_joint_space == pytest.approx((Q_MINUS_3[0], 2.0), rel=EXACT)
 
 
 def test_reported_ranges_equal_brute_force_over_the_actual_workspaces(table4):
@@ -64,11 +109,11 @@ def test_the_prototype(capsys):
     keys = {"strategy", "L", "rho_min", "rho_max", "delta_rho", "p_min", "p_max", "c_over_delta_rho", "mu_cube", "mu_joint_space",
             "joint_space_singular", "rho_sum_max", "mu_joint_space_constrained"}
     assert all(set(s) == keys for s in data["strategies"])
-    lengths = [round(s["L"], 1) for s in data["strategies"]]
-    assert lengths == [310.6, 340.9, 352.8]
+    for s in data["strategies"]:  # Section 6 prints L = 310.6, 340.9, 352.8 and, for strategy 1, 126.8, 383.8, 1098.1, [0.50, 2.16]
+        assert {k: s[k] for k in _scaled(s["strategy"], 200.0)} == pytest.approx(_scaled(s["strategy"], 200.0), rel=EXACT), s["strategy"]
     s1 = data["strategies"][0]
-    assert (round(s1["rho_min"], 1), round(s1["rho_max"], 1), round(s1["rho_sum_max"], 1)) == (126.8, 383.8, 1098.1)
-    assert [round(v, 2) for v in s1["mu_joint_space_constrained"]] == [0.5, 2.16]
+    assert s1["rho_sum_max"] == pytest.approx(3 * 5 * np.sqrt(2) / 6 * s1["L"], rel=EXACT)  # 3 rho(Q+), rho(Q+) = 5 sqrt(2)/6 L
+    assert s1["mu_joint_space_constrained"] == pytest.approx([0.5, R_MINUS], rel=EXACT)
 
 
 @settings(max_examples=12)
@@ -78,8 +123,8 @@ def test_proposition1_bounds_at_the_q_vertices_hold_throughout_the_cube(mu):
     u = _unit(s1)
     cube = bf.cube_extremes(u["p_min"], u["p_max"])
     assert cube.low.value >= mu * (1 - 1e-9) and cube.high.value <= (1 / mu) * (1 + 1e-9)
-    # ... and the bounds are reached at the vertices: the cube is no larger than it needs to be
-    assert cube.low.value == pytest.approx(mu, rel=1e-7) or cube.high.value == pytest.approx(1 / mu, rel=1e-7)
+    # ... and the bounds are reached where the Q-axis puts them: 1/mu at Q+ always, mu at Q- only for mu >= 1/2
+    assert (cube.low.value, cube.high.value) == pytest.approx(strategy1_cube_range(mu), rel=1e-9)
 
 
 @settings(max_examples=12)
@@ -97,9 +142,12 @@ def test_proposition1_holds_for_every_cube_between_the_q_vertices(mu, a, b):
 @settings(max_examples=10)
 @given(mus)
 def test_proposition1_converse_a_larger_cube_breaks_the_bounds(mu):
+    """Each end of the cube is tight: beyond Q+ the largest factor exceeds 1/mu; beyond Q- the smallest falls below mu
+    (mu >= 1/2), or the largest exceeds 1/mu (below 1/2, where chi2 = 1 - mu is fixed by the upper bound)."""
     u = _unit(dz.design(1.0, mu=mu, strategy=1).strategies[0])
-    grown = bf.cube_extremes(u["p_min"] - 1e-3, u["p_max"] + 1e-3)
-    assert grown.low.value < mu or grown.high.value > 1 / mu
+    assert bf.cube_extremes(u["p_min"], u["p_max"] + 1e-3).high.value > 1 / mu
+    below = bf.cube_extremes(u["p_min"] - 1e-3, u["p_max"])
+    assert below.low.value < mu if mu >= 0.5 else below.high.value > 1 / mu
 
 
 @settings(max_examples=10)
@@ -124,8 +172,13 @@ def test_corollary_strategy3_meets_the_bounds_in_w_rho_and_in_its_cube(mu):
     cube = bf.cube_extremes(u["p_min"], u["p_max"])
     for e in (joint, cube):
         assert e.low.value >= mu * (1 - 1e-9) and e.high.value <= (1 / mu) * (1 + 1e-9)
-    # W_rho is tight: one of its bounds is reached
-    assert joint.low.value == pytest.approx(mu, rel=1e-7) or joint.high.value == pytest.approx(1 / mu, rel=1e-7)
+    # W_rho is tight where (36) says: 1/mu at Q+ (36a); rho_min by the Q- bound of (36b) above mu*, reaching mu at Q-,
+    # by the R- bound below it, reaching 1/mu at R- (the smallest factor, at Q-, then stays above mu)
+    assert joint.high.value == pytest.approx(1 / mu, rel=1e-9)
+    if mu >= MU_STAR:
+        assert joint.low.value == pytest.approx(mu, rel=1e-9)
+    elif mu < MU_STAR * (1 - 1e-6):  # the margin grows like MU_STAR - mu
+        assert joint.low.value > mu * (1 + 1e-9)
 
 
 def test_the_software_limit_of_section6_stops_working_below_mu_0_2929():
@@ -153,8 +206,9 @@ def test_non_symmetric_bounds_strategy3_checked_by_brute_force():
     s3 = dz.design(1.0, mu_min=0.4, mu_max=1.8, strategy=3).strategies[0]
     u = _unit(s3)
     joint = bf.joint_box_extremes(u["rho_min"], u["rho_max"])
-    assert joint.low.value >= 0.4 * (1 - 1e-9) and joint.high.value <= 1.8 * (1 + 1e-9)
-    assert joint.high.value == pytest.approx(1.8, rel=1e-6) or joint.low.value == pytest.approx(0.4, rel=1e-6)
+    # the upper bound binds (rho_min raised by bisection until the largest factor, at R-, is 1.8 within the design's
+    # tolerance); the smallest factor, at Q-, stays well above 0.4
+    assert 1.8 <= joint.high.value <= 1.8 * (1 + dz.SPEC_TOLERANCE) and joint.low.value > 0.5
     assert bf.cube_inside_joint_box(u["p_min"], u["p_max"], u["rho_min"], u["rho_max"]).inside
 
 
@@ -170,10 +224,20 @@ def test_manipulability_and_condition_designs_checked_by_brute_force(spec, index
 
 
 def test_symmetric_bounds_by_bisection_reproduce_eq36():
-    """The numeric strategy-3 search, fed symmetric bounds as a general pair, lands on the closed form (36)."""
-    spec = dz.Criterion("transmission", 0.5, 2.0 * (1 + 1e-12))
+    """The numeric strategy-3 search, fed symmetric bounds as a general pair, lands on the closed form (36).
+
+    rho_max is the Q-axis one, (1 - chi1)/sqrt(1 + 2chi1^2) with chi1 = (1/mu_max - 1)/2 (eq. 16), 5 sqrt(2)/6 for
+    mu_max = 2. rho_min is bisected to 2^-40 of its bracket (5e-13) onto the edge of the design's tolerance band: the
+    largest factor, at R-, equals mu_max (1 + SPEC_TOLERANCE), so rho_min is the R- bound of (36b),
+    m/sqrt(m^2 - 2m + 2), at m = 1/(mu_max (1 + SPEC_TOLERANCE)), 1/sqrt(5) - 5.4e-10 for mu_max = 2."""
+    mu_max = 2.0 * (1 + 1e-12)
+    spec = dz.Criterion("transmission", 0.5, mu_max)
     lo, hi = dz.joint_space_limits(spec, limits_for(spec))
-    assert (lo, hi) == pytest.approx((0.4472136, 1.1785113), abs=1e-6)
+    with mpmath.workdps(30):
+        chi1 = (1 / mpmath.mpf(mu_max) - 1) / 2
+        m = 1 / (mpmath.mpf(mu_max) * (1 + mpmath.mpf(dz.SPEC_TOLERANCE)))
+        expected = (m / mpmath.sqrt(m**2 - 2 * m + 2), (1 - chi1) / mpmath.sqrt(1 + 2 * chi1**2))
+    assert lo == pytest.approx(float(expected[0]), abs=1e-12) and hi == pytest.approx(float(expected[1]), rel=1e-15)
 
 
 @pytest.mark.parametrize(

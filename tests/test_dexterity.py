@@ -17,6 +17,7 @@ from orthoglide_sym.generated import kinematics as gk
 from derivations import printed
 from orthoglide_sym import claims
 
+from .binding import qaxis_binding
 from .strategies import link_lengths, workspace_points
 
 qaxis_chi = st.floats(-0.49, 0.99, allow_nan=False)
@@ -187,11 +188,15 @@ def test_qaxis_eigenvectors_are_along_and_across_the_axis(chi):
 @given(below_one, above_one)
 @example(1 / 3, 1.5)  # the printed (16) fails here: its chi1 = -1/3 gives the factor 3 > 1.5
 def test_transmission_chi_range_is_the_largest_admissible_interval(lam_min, lam_max):
-    """Both factors 1/sigma lie in [lam_min, lam_max] at the ends, and each end touches a bound."""
-    for chi in gd.chi_range_from_transmission(lam_min, lam_max):
+    """Both factors 1/sigma lie in [lam_min, lam_max] at the ends, and each end touches the bound that fixes it."""
+    binding = qaxis_binding(lam_min, lam_max)
+    for end, chi in zip("+-", gd.chi_range_from_transmission(lam_min, lam_max)):
         factors = 1 / singular_values(*qaxis_pose(float(chi)))
         assert factors.min() >= lam_min * (1 - 1e-12) and factors.max() <= lam_max * (1 + 1e-12)
-        assert np.isclose(factors.min(), lam_min, rtol=1e-10) or np.isclose(factors.max(), lam_max, rtol=1e-10)
+        if binding[end] == "min":
+            assert np.isclose(factors.min(), lam_min, rtol=1e-10), end
+        else:
+            assert np.isclose(factors.max(), lam_max, rtol=1e-10), end
 
 
 def _printed_eq16():
@@ -213,29 +218,9 @@ def test_printed_eq16_violates_general_bounds():
 # The claim record
 
 
-SECTION_4 = {
-    "eq8": "confirmed",
-    "eq9": "domain-restricted",
-    "eq10": "confirmed",
-    "eq10-roots": "erratum",
-    "eq10-range": "confirmed",
-    "eq11": "confirmed",
-    "eq12": "confirmed",
-    "eq12-charpoly": "confirmed",
-    "eq12-eigenvalues": "confirmed",
-    "eq13": "confirmed",
-    "eq13-inverses": "confirmed",
-    "eq13-range": "confirmed",
-    "eq14": "confirmed",
-    "eq15": "confirmed",
-    "eq16": "erratum",
-    "eq16-range": "confirmed",
-}
-
-
-def test_section_4_claims_have_their_verdicts():
+def test_section_4_corrections_and_domains():
+    """The corrected forms and the domain of Section 4's errata and restricted claims (their verdicts: test_verdicts.py)."""
     record = {c["id"]: c for c in claims.claims()}
-    assert {k: record[k]["verdict"] for k in SECTION_4} == SECTION_4
     assert record["eq9"]["domain"].startswith("the Q-axis")
     assert "cos(phi/3 + pi/3)" in record["eq10-roots"]["corrected"]
     assert "(lambda_min - 1)/lambda_min" in record["eq16"]["corrected"]  # 1 - 1/lambda_min

@@ -8,6 +8,7 @@ everywhere, mu_min above rho_RQ), while below rho_RQ the oracle exhibits the sho
 
 import json
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -20,6 +21,7 @@ from orthoglide_sym.constants import value
 from orthoglide_sym.errors import InputError
 
 from . import bruteforce as bf
+from . import mp_model
 
 RHO_RQ = float(value("rho_RQ"))
 SQRT_3_2 = np.sqrt(1.5)
@@ -162,9 +164,15 @@ def test_meaningless_limits_are_refused(lo, hi, words):
 
 
 def test_indices_command_json(capsys):
+    """J-Space_3 as printed: mu_min at Q-, the Q-axis vertex; mu_max at R-, the edge point with two joints at 0.4472,
+    both against the 50-digit model of eq. (1) (mu_max 2.0000507: the printed 0.4472 is below 1/sqrt(5))."""
     assert main(["indices", "--rho-min", "0.4472", "--rho-max", "1.1785", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data["critical_min"] == "Q-" and data["mu_max"] == pytest.approx(2.0000507, rel=1e-6)
+    with mpmath.workdps(50):
+        at_q = mp_model.singular_values((mpmath.mpf("0.4472"),) * 3)
+        at_r = mp_model.singular_values(mp_model.r_point(mpmath.mpf("0.4472")))
+    assert (data["critical_min"], data["critical_max"]) == ("Q-", "R-")
+    assert data["mu_min"] == pytest.approx(float(1 / at_q[0]), rel=1e-13) and data["mu_max"] == pytest.approx(float(1 / at_r[-1]), rel=1e-13)
     assert main(["indices", "--rho-min", "0.4", "--rho-max", "1.3", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["singular"] is True and data["mu_max"] is None

@@ -13,6 +13,7 @@ from orthoglide_sym.cli import main
 from orthoglide_sym.errors import InputError
 from orthoglide_sym.qaxis import qaxis_limits
 
+from .binding import qaxis_binding
 from .strategies import link_lengths
 
 KEYS = ("chi1", "chi2", "rho_min", "rho_max", "p_min", "p_max")
@@ -36,20 +37,23 @@ def indices(p, L):
     return np.prod(sigma), sigma[0] / sigma[-1], 1 / sigma[0], 1 / sigma[-1]
 
 
+# Section 6's J-Space_0 and C-Space_0 (mu in [0.5, 2]), exactly: chi1 = -1/4, chi2 = 1/2 (eq. 16 for [1/2, 2]), and
+# eq. (7): rho = (1 - chi)/sqrt(1 + 2chi^2), p = -chi/sqrt(1 + 2chi^2), so rho(-1/4) = 5 sqrt(2)/6, p(-1/4) = sqrt(2)/6,
+# rho(1/2) = 1/sqrt(6), p(1/2) = -1/sqrt(6) (the paper prints 1.1785, 0.2357, 0.4082, -0.4082)
+J_SPACE_0 = {"chi1": -0.25, "chi2": 0.5, "rho_min": 1 / np.sqrt(6), "rho_max": 5 * np.sqrt(2) / 6, "p_min": -1 / np.sqrt(6), "p_max": np.sqrt(2) / 6}
+
+
 def test_transmission_half_gives_the_papers_j_space_0():
-    """Section 6: J-Space_0 rho in [0.4082, 1.1785], C-Space_0 p in [-0.4082, 0.2357] (mu in [0.5, 2])."""
+    """Section 6: J-Space_0 and C-Space_0 to the last bits: a few roundings of eq. (16) and eq. (7)."""
     limits = qaxis_limits(transmission=0.5)
-    assert (limits.chi1, limits.chi2) == pytest.approx((-0.25, 0.5), abs=1e-15)
-    assert (limits.rho_min, limits.rho_max) == pytest.approx((0.4082, 1.1785), abs=5e-5)
-    assert (limits.p_min, limits.p_max) == pytest.approx((-0.4082, 0.2357), abs=5e-5)
-    assert limits.rho_min == pytest.approx(np.sqrt(1 / 6), rel=1e-14)  # rho(1/2) = (1/2)/sqrt(3/2)
+    assert {k: getattr(limits, k) for k in KEYS} == pytest.approx(J_SPACE_0, rel=1e-15, abs=0)
 
 
 def test_cli_transmission_json_gives_j_space_0(capsys):
     code, out, err = run(capsys, "qaxis", "--transmission", "0.5", "--json")
     data = json.loads(out)
     assert code == 0 and err == ""
-    assert [round(data[k], 4) for k in KEYS] == [-0.25, 0.5, 0.4082, 1.1785, -0.4082, 0.2357]
+    assert {k: data[k] for k in KEYS} == pytest.approx(J_SPACE_0, rel=1e-15, abs=0)  # JSON keeps every digit
     assert data["q_minus"]["transmission_min"] == pytest.approx(0.5) and data["q_plus"]["transmission_max"] == pytest.approx(2)
 
 
@@ -64,10 +68,10 @@ def test_cli_text_lists_limits_and_index_values(capsys):
 
 @given(criteria, link_lengths)
 def test_each_criterion_holds_at_both_ends_and_is_binding(criterion, L):
-    """At Q+ and Q- the svd of the runtime's J^-1 meets the bound, and reaches it at one end at least."""
+    """At Q+ and Q- the svd of the runtime's J^-1 meets the bound, and at each end the bound that fixes it is reached."""
     limits = qaxis_limits(**criterion, L=L)
     values = {end: indices(point.p, L) for end, point in (("+", limits.q_plus), ("-", limits.q_minus))}
-    for w, cond, lo, hi in values.values():
+    for end, (w, cond, lo, hi) in values.items():
         if limits.criterion == "manipulability":
             assert w == pytest.approx(limits.bounds[0], rel=1e-9)
         elif limits.criterion == "condition":
@@ -75,7 +79,10 @@ def test_each_criterion_holds_at_both_ends_and_is_binding(criterion, L):
         else:
             lam_min, lam_max = limits.bounds
             assert lo >= lam_min * (1 - 1e-9) and hi <= lam_max * (1 + 1e-9)
-            assert lo == pytest.approx(lam_min, rel=1e-9) or hi == pytest.approx(lam_max, rel=1e-9)
+            if qaxis_binding(lam_min, lam_max)[end] == "min":
+                assert lo == pytest.approx(lam_min, rel=1e-9), end
+            else:
+                assert hi == pytest.approx(lam_max, rel=1e-9), end
 
 
 @given(criteria, link_lengths)
