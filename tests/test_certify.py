@@ -91,3 +91,72 @@ def test_singularity_certificate_finds_the_singular_set_left_by_the_software_lim
     assert not report.regular and report.singular_point is not None
     point = [Fraction(v) for v in report.singular_point]
     assert sum(point) <= limit
+
+
+# ---- what a certificate must not claim: undecided boxes, boxes flint cannot evaluate, a Newton step without a root
+
+
+def test_a_report_with_an_undecided_box_does_not_hold():
+    """Prop. 1 on mu in [0.6, 0.65] to depth 3: every box touching Q+ or Q- is left undecided (none relaxed, none refuted)."""
+    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=3, cells=1)
+    assert report.undecided and not report.relaxed and not report.refuted
+    assert report.holds is False and report.as_dict()["holds"] is False
+
+
+def test_a_box_flint_cannot_evaluate_is_undecided():
+    """mu in [1/16, 1/8], the whole cube: the centred form's series in mu has a denominator enclosing 0, which flint
+    refuses (ValueError). The box is neither proved nor refuted: undecided, never certified."""
+    import flint
+
+    from orthoglide_sym.certify.balls import ball
+    from orthoglide_sym.certify.transmission import _minors_at
+
+    t = (ball(Fraction(0), Fraction(1)),) * 3
+    with pytest.raises(ValueError):  # the case this test is about
+        _minors_at("prop1", flint.arb_series([ball(Fraction(1, 16), Fraction(1, 8)), 1], prec=2), t, flint.arb(1), "lower")
+    report = certify.certify_transmission("prop1", (Fraction(1, 16), Fraction(1, 8)), max_depth=0, cells=1)
+    assert (report.processed, report.certified, len(report.undecided), len(report.relaxed)) == (1, 0, 1, 0)
+
+
+def test_an_undecided_singularity_box_is_not_regular():
+    """[1, r]^3 with r just below sqrt(3/2): G < 1 on it (its largest value, at the corner (r, r, r), is 1 - 6e-15), but
+    no box at depth 18 encloses G below 1 there, and no point proves G > 1. Undecided: neither regular nor singular."""
+    r = Fraction(122474487139158, 10**14)
+    assert r * r < Fraction(3, 2)
+    report = certify.certify_singularity_free("tangent", Fraction(1), r)
+    assert report.undecided > 0 and report.singular_point is None
+    assert report.regular is False and report.as_dict()["regular"] is False
+
+
+def test_interval_newton_refuses_a_slope_enclosing_zero():
+    import flint
+
+    from orthoglide_sym.certify.constants import _newton
+
+    old, flint.ctx.prec = flint.ctx.prec, 256
+    try:
+        with pytest.raises(ArithmeticError, match="uniqueness not proved"):  # a double root: f' = 0 at it
+            _newton(lambda x: (x - flint.arb("0.5")) ** 2, "0.5")
+    finally:
+        flint.ctx.prec = old
+
+
+def test_interval_newton_refuses_an_interval_without_a_root():
+    import flint
+
+    from orthoglide_sym.certify.constants import _newton
+
+    old, flint.ctx.prec = flint.ctx.prec, 256
+    try:
+        with pytest.raises(ArithmeticError, match="no root proved"):  # the root 0.499 lies outside [0.5 +- 1e-6]
+            _newton(lambda x: x - flint.arb("0.499"), "0.5")
+    finally:
+        flint.ctx.prec = old
+
+
+@pytest.mark.parametrize("kind", certify.KINDS)
+def test_prop1_and_the_corollary_reproduce_the_recorded_certificates(kind):
+    """The branch and bound rerun at the recorded settings gives derivations/certificates.json, box for box (about 10 s
+    for both): the record the claims prop1-certified and corollary-certified are computed from is what the code proves."""
+    report = certify.certify_transmission(kind, max_depth=cli_certify.DEPTH[kind])
+    assert report.as_dict() == STORED[kind]

@@ -110,6 +110,31 @@ def test_certificate_claim_fails_when_an_enclosure_misses_the_derived_constant(f
     assert recorded("constants-certified")["verdict"] == "confirmed" and claim.verdict == "not-reproduced"
 
 
+def test_certificate_claim_fails_when_an_enclosure_is_too_wide(fresh, tmp_path):
+    """An enclosure that holds the constant but is 1e-4 wide proves no 40 digits: not reproduced."""
+    data = json.loads(certified.SOURCE.read_text(encoding="utf-8"))
+    data["constants"]["mu_star"] |= {"lower": "0.5387", "upper": "0.5388"}
+    scratch = tmp_path / "certificates.json"
+    scratch.write_text(json.dumps(data), encoding="utf-8")
+    fresh.setattr(certified, "SOURCE", scratch)
+    claim = next(c for c in certified.claims() if c.id == "constants-certified")
+    assert claim.verdict == "not-reproduced" and "derived value inside: True" in claim.derived
+
+
+def test_singularity_claim_needs_a_proved_singular_point(fresh, tmp_path):
+    """Strategy 1's W_rho is singular only where a point proves G > 1: a certificate left undecided (not regular, no
+    point) does not confirm Table 4's 'singularity'."""
+    data = json.loads(certified.SOURCE.read_text(encoding="utf-8"))
+    (first,) = [r for r in data["singularity"] if r["label"] == "strategy 1"]
+    first |= {"regular": False, "singular_point": None, "undecided": 3}
+    scratch = tmp_path / "certificates.json"
+    scratch.write_text(json.dumps(data), encoding="utf-8")
+    fresh.setattr(certified, "SOURCE", scratch)
+    claim = next(c for c in certified.claims() if c.id == "sec6-singularity-certified")
+    assert recorded("sec6-singularity-certified")["verdict"] == "confirmed" and claim.verdict == "not-reproduced"
+    assert "strategy 1: undecided" in claim.derived
+
+
 def test_definitions_are_recorded_as_definitions():
     for claim_id in ("eq35", "eq37"):
         c = recorded(claim_id)
