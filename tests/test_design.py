@@ -10,6 +10,7 @@ import pandas as pd  # the test extra has it; the package never imports it
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from orthoglide_sym.generated import strategies as gs
 
 from orthoglide_sym import design as dz
 from orthoglide_sym.cli import main
@@ -161,6 +162,19 @@ def test_proposition2_the_cube_fits_w_rho_and_is_the_largest(mu):
     assert not bf.cube_inside_joint_box(u["p_min"], u["p_max"] + eps, u["rho_min"], u["rho_max"]).inside
     largest = bf.largest_cube_in_joint_box(u["rho_min"], u["rho_max"])
     assert largest.free.side == pytest.approx(u["p_max"] - u["p_min"], abs=1e-8)
+
+
+@pytest.mark.parametrize("box", [(0.4472, 1.1785), (0.3, 1.05), (0.95, 1.2), (0.99, 1.1), (0.9, 1.22)])
+def test_the_generated_largest_cube_fits_its_joint_box_and_cannot_grow(box):
+    """Proposition 2 as generated (strategies 2 and 3, step ii) on joint boxes where each branch of its p_min binds: the
+    vertex one (eq. 17, the Q coordinate of rho_min) on the first two, the edge one (rho_min - sqrt(1 - 2 p_max^2): the
+    edge point (p_min, p_max, p_max) reaches rho_min first) for rho_min near 1 and a large rho_max, which no design above
+    reaches."""
+    p_min, p_max = gs.largest_cube(*box)
+    assert bf.cube_inside_joint_box(p_min, p_max, *box).inside
+    assert not bf.cube_inside_joint_box(p_min - 1e-6, p_max, *box).inside
+    assert not bf.cube_inside_joint_box(p_min, p_max + 1e-6, *box).inside
+    assert p_max - p_min == pytest.approx(bf.largest_cube_in_joint_box(*box).free.side, abs=1e-7)
 
 
 @settings(max_examples=10)
