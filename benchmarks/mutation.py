@@ -1,5 +1,5 @@
 """Mutation score: plant each bug of benchmarks/mutants.py in a scratch copy of the tree, one at a time, and run
-the tests that should catch it (not a test; not run in CI: about ten minutes).
+the tests that should catch it (not a test; not run in CI: about a quarter of an hour on two busy cores).
 
     python benchmarks/mutation.py                 # every mutant: the score, then the survivors
     python benchmarks/mutation.py --only ID ...   # some mutants (ids or areas: generated, runtime, derivations, certification)
@@ -118,10 +118,13 @@ class Scratch:
 
 def applied(mutant: Mutant) -> str:
     """The mutated text of the mutant's file (HarnessError unless its `old` text occurs exactly once)."""
+    if not (ROOT / mutant.path).is_file():
+        raise HarnessError(f"{mutant.id}: {mutant.path} is gone: retarget the mutant in benchmarks/mutants.py")
     source = (ROOT / mutant.path).read_text(encoding="utf-8")
     count = source.count(mutant.old)
     if count != 1:
-        raise HarnessError(f"{mutant.id}: the text to replace occurs {count} times in {mutant.path} (must be once)")
+        raise HarnessError(f"{mutant.id}: the text to replace occurs {count} times in {mutant.path} (must be once): "
+                           "the code changed, refresh the mutant in benchmarks/mutants.py")
     mutated = source.replace(mutant.old, mutant.new)
     if mutant.path.endswith(".py"):
         try:

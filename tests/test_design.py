@@ -54,6 +54,7 @@ def _exact_table4():
 # (printed 0.518, 1.869)
 UNIT_TABLE4, R_MINUS, Q_MINUS_3 = _exact_table4()
 MU_STAR = float(value("mu_star"))  # where the Q- and R- bounds of (36b) meet, 0.5387...
+SEARCH_ACCURACY = 1e-9  # the extremes' agreement with the brute force (tests/test_indices.py, README): all a design may exceed a bound by
 EXACT = 1e-13  # the design's closed forms and searches at a vertex or a smooth extreme: a few roundings (measured below 1e-15)
 
 
@@ -220,9 +221,9 @@ def test_non_symmetric_bounds_strategy3_checked_by_brute_force():
     s3 = dz.design(1.0, mu_min=0.4, mu_max=1.8, strategy=3).strategies[0]
     u = _unit(s3)
     joint = bf.joint_box_extremes(u["rho_min"], u["rho_max"])
-    # the upper bound binds (rho_min raised by bisection until the largest factor, at R-, is 1.8 within the design's
-    # tolerance); the smallest factor, at Q-, stays well above 0.4
-    assert 1.8 <= joint.high.value <= 1.8 * (1 + dz.SPEC_TOLERANCE) and joint.low.value > 0.5
+    # the upper bound binds (rho_min raised by bisection until the largest factor, at R-, is 1.8 within the accuracy of
+    # the search); the smallest factor, at Q-, stays well above 0.4
+    assert 1.8 <= joint.high.value <= 1.8 * (1 + SEARCH_ACCURACY) and joint.low.value > 0.5
     assert bf.cube_inside_joint_box(u["p_min"], u["p_max"], u["rho_min"], u["rho_max"]).inside
 
 
@@ -242,14 +243,14 @@ def test_symmetric_bounds_by_bisection_reproduce_eq36():
 
     rho_max is the Q-axis one, (1 - chi1)/sqrt(1 + 2chi1^2) with chi1 = (1/mu_max - 1)/2 (eq. 16), 5 sqrt(2)/6 for
     mu_max = 2. rho_min is bisected to 2^-40 of its bracket (5e-13) onto the edge of the design's tolerance band: the
-    largest factor, at R-, equals mu_max (1 + SPEC_TOLERANCE), so rho_min is the R- bound of (36b),
-    m/sqrt(m^2 - 2m + 2), at m = 1/(mu_max (1 + SPEC_TOLERANCE)), 1/sqrt(5) - 5.4e-10 for mu_max = 2."""
+    largest factor, at R-, equals mu_max (1 + SEARCH_ACCURACY), so rho_min is the R- bound of (36b),
+    m/sqrt(m^2 - 2m + 2), at m = 1/(mu_max (1 + SEARCH_ACCURACY)), 1/sqrt(5) - 5.4e-10 for mu_max = 2."""
     mu_max = 2.0 * (1 + 1e-12)
     spec = dz.Criterion("transmission", 0.5, mu_max)
     lo, hi = dz.joint_space_limits(spec, limits_for(spec))
     with mpmath.workdps(30):
         chi1 = (1 / mpmath.mpf(mu_max) - 1) / 2
-        m = 1 / (mpmath.mpf(mu_max) * (1 + mpmath.mpf(dz.SPEC_TOLERANCE)))
+        m = 1 / (mpmath.mpf(mu_max) * (1 + mpmath.mpf(SEARCH_ACCURACY)))
         expected = (m / mpmath.sqrt(m**2 - 2 * m + 2), (1 - chi1) / mpmath.sqrt(1 + 2 * chi1**2))
     assert lo == pytest.approx(float(expected[0]), abs=1e-12) and hi == pytest.approx(float(expected[1]), rel=1e-15)
 

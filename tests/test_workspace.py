@@ -112,6 +112,19 @@ def test_v0_matches_an_independent_monte_carlo():
     assert abs(mc - quadrature.fraction) <= 4 * sigma + quadrature.error
 
 
+def test_a_ray_locates_the_border_of_w0_to_its_bisection_resolution():
+    """Along the Q-axis direction (1, 1, 1)/sqrt(3), W0 ends at the flat singularity: at P2 = (1, 1, 1)/sqrt(6), radius
+    1/sqrt(2), where every joint is 1/sqrt(6) + sqrt(2/3) = sqrt(3/2) (eq. 3) and the numerator of eq. (6) vanishes. The
+    change of membership is bisected to 2^-32 of a scan cell (1/SCAN), so the ray's r^3 is 2^(-3/2) within
+    3 r^2 2^-32 / SCAN (2.7e-12), in both readings. The error bars cannot see a coarser bisection: its error averages out."""
+    u = np.full((1, 3), 1 / np.sqrt(3))
+    radii = workspace._scan_radii(workspace.SCAN)
+    inside = np.concatenate([[True], workspace._in_w0(u * radii[1:, None])])[None, :]
+    first, whole = workspace._ray_volumes(u, inside, radii, workspace.Region())
+    tolerance = 3 * 0.5 * 2.0**-32 / workspace.SCAN
+    assert abs(first[0] - 2**-1.5) <= tolerance and abs(whole[0] - 2**-1.5) <= tolerance
+
+
 def test_rays_region_is_inside_the_set():
     """Along each ray the region is cut at its first failure, so on the same directions it never exceeds
     the set; lambda <= 2 re-enters along some rays, so there it is strictly smaller."""
