@@ -9,10 +9,12 @@ from functools import cache
 
 import sympy as sp
 
-from . import kinematics, printed
+from . import checks, kinematics, printed
+from .checks import INVALID_INPUT, LARGE, PARALLEL_SINGULARITY, SERIAL_SINGULARITY, TOL
 from .claims import Claim, check_equal, compare, text, verdict_from
-from .codegen import Function, Module
-from .model import RHO, L, P, chi, constraint_equations, px, py, pz, rx, ry, rz
+from .codegen import Arg, Compensated, ExponentScale, Function, Let, Module, Out, Parameter, Program, Refine, Require
+from .codegen.source import Step
+from .model import RHO, L, P, chi, constraint_equations, plain, px, py, pz, rx, ry, rz
 
 SECTION = "3.1"
 SECTION_Q = "3.2"
@@ -84,6 +86,166 @@ def qaxis_det() -> sp.Expr:
     return sp.factor(printed.EQ7.det())
 
 
+# --- the checked programs: eqs. (5)-(6) for the numpy and C targets --------------------------------
+
+RANGE = Parameter(
+    sp.Symbol("SCALE_RANGE"),
+    sp.Float(2.0**300),
+    "A pose whose coordinates' magnitudes sum beyond [1/SCALE_RANGE, SCALE_RANGE] is first rescaled by a power of two.",
+)
+CANCELLATION = Parameter(
+    sp.Symbol("CANCELLATION_LIMIT"),
+    sp.Float(0.125),
+    "Where |numerator of eq. (6)| < CANCELLATION_LIMIT times the sum of its terms' magnitudes, it is recomputed compensated.",
+)
+PARAMETERS = (RANGE, CANCELLATION)
+
+X = tuple(plain(s) for s in P)  # the program's inputs: p ...
+Y = tuple(plain(s) for s in RHO)  # ... and rho
+DIFF = sp.symbols("dx dy dz")  # p_i - rho_i
+U = sp.symbols("ux uy uz")  # 1/(p_i - rho_i): row i of J^-1 is u_i (p - rho_i e_i)
+SQ = sp.symbols("qx qy qz")  # p_i^2
+TAN2 = sp.symbols("tan2x tan2y tan2z")  # tan^2 of the angle between bar i and its axis
+SIZE, RESCALE, DYZ, INV, NUM, NUM_SCALE, DETJ = sp.symbols("size rescale dyz inv num num_scale det")
+COF = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"x{i}{j}"))  # the cofactor matrix of B = diag(p - rho) + ... (rows p - rho_i e_i)
+
+
+def numerator() -> sp.Expr:
+    """The numerator of eq. (6), rx ry rz (px/rx + py/ry + pz/rz - 1) = det B, B the matrix of the bar vectors."""
+    return sp.expand(sp.fraction(sp.factor(inverse_jacobian_det()))[0])
+
+
+def bar_matrix() -> sp.Matrix:
+    """B, row i the bar vector p - rho_i e_i (J^-1 = diag(u) B), with p_i - rho_i written d_i."""
+    return sp.Matrix(3, 3, lambda i, j: DIFF[i] if i == j else X[j])
+
+
+def cofactors() -> sp.Matrix:
+    """cof(B): row i the cross product of the other two bar vectors (cyclically), in p and rho. An off-diagonal
+    entry is a product p_j rho_k; a diagonal one rho_j rho_k - rho_j p_k - p_j rho_k, whose terms stay as small as
+    the minor next to P1 (all bars parallel, rho -> 0), where the form d_j d_k - p_j p_k would cancel."""
+    back = {DIFF[i]: X[i] - Y[i] for i in range(3)}
+    return bar_matrix().cofactor_matrix().xreplace(back).applyfunc(lambda e: sp.factor(sp.expand(e)) if sp.expand(e).is_Mul else sp.expand(e))
+
+
+def pose_steps(parallel: bool) -> tuple[Step, ...]:
+    """The steps every (p, rho) program starts with: finite input, a rescaling of extreme poses, the row
+    scales of (5), the serial check, and with `parallel` the determinant (6) and the parallel check."""
+    inputs = (*X, *Y)
+    d = DIFF
+    steps: list[Step] = [
+        Let(((SIZE, sum(sp.Abs(v) for v in inputs)),), "the size of the pose: the magnitudes of its coordinates summed"),
+        Require(SIZE <= LARGE, INVALID_INPUT, "p and rho finite"),
+        Refine(
+            (SIZE > RANGE.symbol) | (SIZE * RANGE.symbol < 1),
+            (Let(((RESCALE, ExponentScale(SIZE)), *((v, v * RESCALE) for v in inputs))),),
+            "a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)",
+        ),
+        Let(
+            (
+                *zip(d, (x - y for x, y in zip(X, Y))),
+                (DYZ, d[1] * d[2]),
+                (INV, 1 / (d[0] * DYZ)),
+                (U[0], DYZ * INV),
+                (U[1], d[0] * d[2] * INV),
+                (U[2], d[0] * d[1] * INV),
+            ),
+            "eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division",
+        ),
+        Let(
+            (*zip(SQ, (x**2 for x in X)), *((TAN2[i], U[i] ** 2 * (SQ[(i + 1) % 3] + SQ[(i + 2) % 3])) for i in range(3))),
+            "tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1",
+        ),
+        Require(sp.And(*(TOL * (1 + t) < 1 for t in TAN2)), SERIAL_SINGULARITY, "eq. (3): cos^2 = 1/(1 + tan^2) of every bar's angle to its axis > tolerance"),
+    ]
+    if parallel:
+        plain_numerator = Y[1] * Y[2] * d[0] + Y[0] * (X[1] * Y[2] + X[2] * Y[1])
+        magnitude = sp.Abs(Y[1] * Y[2] * d[0]) + sp.Abs(Y[0]) * (sp.Abs(X[1] * Y[2]) + sp.Abs(X[2] * Y[1]))
+        steps += [
+            Let(((NUM, plain_numerator), (NUM_SCALE, magnitude)), "eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes"),
+            Refine(
+                sp.Abs(NUM) < CANCELLATION.symbol * NUM_SCALE,
+                (Compensated(NUM, plain(numerator()), "eq. (6): the numerator from the exact inputs"),),
+                "where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps",
+            ),
+            Let(((DETJ, NUM * INV),), "eq. (6): det J^-1"),
+            Require(sp.Abs(DETJ) > TOL, PARALLEL_SINGULARITY, "eq. (6): |det J^-1| > tolerance"),
+        ]
+    return tuple(steps)
+
+
+def pose_inputs() -> tuple[Arg, Arg]:
+    return (
+        Arg("p", X, "tool point (px, py, pz)"),
+        Arg("rho", Y, "its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1))"),
+    )
+
+
+def inverse_jacobian_program() -> Program:
+    entries = [[sp.S.One if i == j else X[j] * U[i] for j in range(3)] for i in range(3)]
+    return Program(
+        name="checked_inverse_jacobian",
+        c_name="orthoglide_inverse_jacobian",
+        doc="J^-1 = d rho / d p at the pose (p, rho), eq. (5), checked.",
+        inputs=pose_inputs(),
+        outputs=(Out("jinv", tuple(e for row in entries for e in row), tuple(f"j{i}{j}" for i in range(3) for j in range(3)), "J^-1, row-major"),),
+        steps=pose_steps(parallel=False),
+    )
+
+
+def jacobian_program() -> Program:
+    """J = B^-1 diag(p - rho) = cof(B)^T diag(d) / det B."""
+    cof = cofactors()
+    inv_num = sp.Symbol("inv_num")
+    steps = (
+        *pose_steps(parallel=True),
+        Let(
+            ((inv_num, 1 / NUM), *((COF[i, j], cof[i, j]) for i in range(3) for j in range(3))),
+            "J = (J^-1)^-1 = cof(B)^T diag(p - rho) / det B: the cross products of the bar vectors",
+        ),
+    )
+    values = tuple(COF[j, i] * DIFF[j] * inv_num for i in range(3) for j in range(3))
+    return Program(
+        name="checked_jacobian",
+        c_name="orthoglide_jacobian",
+        doc="J = (J^-1)^-1 at the pose (p, rho), the inverse of eq. (5), checked.",
+        inputs=pose_inputs(),
+        outputs=(Out("j", values, tuple(f"j{i}{j}" for i in range(3) for j in range(3)), "J, row-major"),),
+        steps=steps,
+    )
+
+
+def _program_claims() -> Iterator[Claim]:
+    back = {DIFF[i]: X[i] - Y[i] for i in range(3)} | {U[i]: 1 / (X[i] - Y[i]) for i in range(3)}
+    J = plain(jacobian())
+    jinv = plain(inverse_jacobian())
+    entries = sp.Matrix(3, 3, lambda i, j: 1 if i == j else X[j] * U[i]).xreplace(back)
+    jinv_ok = all(sp.cancel(e) == 0 for e in entries - jinv)
+    program_j = sp.Matrix(3, 3, lambda i, j: cofactors()[j, i] * DIFF[j] / plain(numerator())).xreplace(back)
+    j_ok = all(sp.cancel(e) == 0 for e in program_j - J)
+    det_ok = sp.expand(bar_matrix().det().xreplace(back) - plain(numerator())) == 0
+    plain_ok = sp.expand((Y[1] * Y[2] * DIFF[0] + Y[0] * (X[1] * Y[2] + X[2] * Y[1])).xreplace(back) - plain(numerator())) == 0
+    cosines = [1 / (1 + U[i] ** 2 * (X[(i + 1) % 3] ** 2 + X[(i + 2) % 3] ** 2)) for i in range(3)]
+    tan_ok = all(sp.cancel((cosines[i] - DIFF[i] ** 2 / sum(v**2 for v in bar_matrix().row(i))).xreplace(back)) == 0 for i in range(3))
+    yield verdict_from(
+        "eq5-checked",
+        SECTION,
+        "The checked inverse Jacobian and Jacobian: J^-1 = diag(u) B, J = cof(B)^T diag(p - rho)/det B",
+        "(the printed (5), (6))",
+        "B = the bar vectors p - rho_i e_i as rows, u_i = 1/(p_i - rho_i), det B = the numerator of (6); "
+        "cos^2 of bar i's angle to its axis = 1/(1 + u_i^2 (p_j^2 + p_k^2))",
+        holds=jinv_ok and j_ok and det_ok and plain_ok and tan_ok,
+        method="symbolic",
+        evidence=(
+            f"J^-1 entries equal the derived (5): {jinv_ok}; cof(B)^T diag(p - rho)/det B equals the derived J: {j_ok}; "
+            f"det B equals the numerator of (6): {det_ok}, also as ry rz (px - rx) + rx (py rz + pz ry): {plain_ok}; the serial "
+            f"measure 1/(1 + tan^2) = (p_i - rho_i)^2/|p - rho_i e_i|^2: {tan_ok}. The generated checked programs and the C target "
+            "recompute the numerator compensated (double-double) where its terms cancel to less than CANCELLATION_LIMIT of their "
+            "magnitudes, so that det J^-1, and J near the parallel singularity, are right to a few ulps of the given doubles"
+        ),
+    )
+
+
 def claims() -> Iterator[Claim]:
     J = inverse_jacobian()
     yield compare(
@@ -106,6 +268,7 @@ def claims() -> Iterator[Claim]:
     yield _bar_singularity_claim()
     yield from _qaxis_claims()
     yield _table1()
+    yield from _program_claims()
 
 
 def _singularity_claims() -> Iterator[Claim]:
@@ -294,11 +457,13 @@ def module() -> Module:
     chi_of_p, p_of_chi, rho_of_chi = qaxis_parametrisation()
     point = (px, py, pz, rx, ry, rz)
     names = ("px", "py", "pz", "rx", "ry", "rz")
-    numerator = sp.factor(sp.fraction(sp.factor(inverse_jacobian_det()))[0])
+    pose = ("x coordinate of the tool point p", "y coordinate of p", "z coordinate of p", "joint value rho_x (eq. 3)", "joint value rho_y", "joint value rho_z")
+    programs = (inverse_jacobian_program(), jacobian_program())
+    on_axis = ("Q-axis parameter chi", "link length")
     return Module(
         name="jacobian",
         source="jacobian",
-        doc="The inverse Jacobian (5), its determinant (6) and the Q-axis parametrisation of Section 3.2.",
+        doc="The inverse Jacobian (5), its determinant (6) and the Q-axis parametrisation of Section 3.2, plain and checked.",
         functions=(
             Function(
                 "inverse_jacobian",
@@ -306,6 +471,8 @@ def module() -> Module:
                 inverse_jacobian(),
                 "J^-1 = d rho / d p at the tool point p with joint values rho, eq. (5); shape (..., 3, 3).",
                 names,
+                pose,
+                "J^-1, an array (..., 3, 3) (unchecked: infinite on the serial singularity)",
             ),
             Function(
                 "inverse_jacobian_det",
@@ -313,14 +480,18 @@ def module() -> Module:
                 inverse_jacobian_det(),
                 "det(J^-1), eq. (6): 0 on the parallel singularity, infinite on the serial one.",
                 names,
+                pose,
+                "det J^-1 (unchecked)",
             ),
             Function(
                 "parallel_singularity_numerator",
                 point,
-                numerator,
+                numerator(),
                 "Numerator of eq. (6), rx ry rz (px/rx + py/ry + pz/rz - 1): its sign is the\n"
                 "assembly mode m of eq. (4), its zero the parallel singularity.",
                 names,
+                pose,
+                "the numerator, a cubic in the pose",
             ),
             Function(
                 "jacobian",
@@ -328,16 +499,23 @@ def module() -> Module:
                 jacobian(),
                 "J = (J^-1)^-1 (adjugate over determinant of eq. (5)); shape (..., 3, 3).",
                 names,
+                pose,
+                "J, an array (..., 3, 3) (unchecked: infinite on the parallel singularity)",
             ),
-            Function("qaxis_p_from_chi", (chi, L), p_of_chi, "Q-axis coordinate p(chi), Section 3.2.", ("chi", "L")),
-            Function("qaxis_rho_from_chi", (chi, L), rho_of_chi, "Q-axis joint value rho(chi), Section 3.2.", ("chi", "L")),
-            Function("qaxis_chi_from_p", (q, L), chi_of_p, "chi(p) = -p/sqrt(L^2 - 2p^2), eq. (7).", ("p", "L")),
+            Function("qaxis_p_from_chi", (chi, L), p_of_chi, "Q-axis coordinate p(chi), Section 3.2.", ("chi", "L"), on_axis, "p, of the point (p, p, p)"),
+            Function("qaxis_rho_from_chi", (chi, L), rho_of_chi, "Q-axis joint value rho(chi), Section 3.2.", ("chi", "L"), on_axis, "rho, of (rho, rho, rho)"),
+            Function("qaxis_chi_from_p", (q, L), chi_of_p, "chi(p) = -p/sqrt(L^2 - 2p^2), eq. (7).", ("p", "L"), ("the coordinate p of (p, p, p)", "L"), "chi"),
             Function(
                 "qaxis_chi_from_rho",
                 (r, L),
                 qaxis_chi_of_rho(),
                 "chi(rho) on the branch through the isotropic point (chi(L) = 0), Section 3.2.",
                 ("rho", "L"),
+                ("the common joint value rho of a Q-axis point", "link length"),
+                "chi",
             ),
         ),
+        parameters=PARAMETERS,
+        programs=programs,
+        imports=checks.imports(programs),
     )

@@ -11,10 +11,11 @@ from functools import cache
 
 import sympy as sp
 
-from . import printed
+from . import checks, printed
+from .checks import BIG, INVALID_INPUT, OUTSIDE_WORKSPACE, PARALLEL_SINGULARITY, SERIAL_SINGULARITY, SMALL, TOL, finite
 from .claims import Claim, check_equal, compare, text, verdict_from
-from .codegen import Function, Module
-from .model import RHO, L, P, constraint_equations, px, py, pz, rx, ry, rz
+from .codegen import Arg, Compensated, ExponentScale, Function, Let, Module, Out, Program, Require
+from .model import RHO, L, P, constraint_equations, plain, px, py, pz, rx, ry, rz
 
 SECTION_IK = "2.2"
 SECTION_DK = "2.3"
@@ -76,6 +77,155 @@ def existence_margin() -> sp.Expr:
     """(B^2 - 4AC) / B^2: non-negative exactly on the region R_L of Section 2.3."""
     A, B, C = quadratic_in_t()
     return sp.simplify(discriminant() / B**2)
+
+
+@cache
+def serial_margins() -> tuple[sp.Expr, ...]:
+    """The radicands of eq. (3) over L^2, 1 - (p_j^2 + p_k^2)/L^2: on eq. (1) the squared cosine of the angle
+    between bar i and its axis, (p_i - rho_i)^2/|p - rho_i e_i|^2 (0 on the serial singularity, negative
+    outside the cylinder of leg i)."""
+    ik = inverse_kinematics()
+    return tuple(sp.expand(((ik[i] - P[i]) ** 2).subs(S[i] ** 2, 1) / L**2) for i in range(3))
+
+
+# --- the checked programs: eqs. (3) and (4) for the numpy and C targets ----------------------------
+
+UNIT = sp.symbols("ux uy uz")  # p / L: eq. (3) is homogeneous, solved at L = 1 and scaled back
+MARGIN = sp.symbols("mx my mz")  # serial_margins() at the unit point
+SCALE = sp.Symbol("scale")  # 2^-e with L = f 2^e: scaled lengths are exact and near 1
+JOINT = sp.symbols("jx jy jz")  # rho * scale
+LENGTH = sp.Symbol("length")  # L * scale
+DISC = sp.Symbol("disc")  # (B^2 - 4AC)/B of eq. (4)
+ROOT, TSUM, TVAL, DET = sp.symbols("root T t det")
+POINT = sp.symbols("ax ay az")  # p * scale
+
+
+@cache
+def discriminant_over_b() -> sp.Expr:
+    """(B^2 - 4AC)/B of eq. (4) in the joint values squared a_i = rho_i^2: e3 - e2 (e1 - 4 L^2), the e_k their
+    elementary symmetric functions; a polynomial, so that it can be evaluated compensated (B = e3 > 0)."""
+    a = [r**2 for r in RHO]
+    e1, e2, e3 = sum(a), a[0] * a[1] + a[0] * a[2] + a[1] * a[2], a[0] * a[1] * a[2]
+    return e3 - e2 * (e1 - 4 * L**2)
+
+
+def _scaled(e: sp.Expr) -> sp.Expr:
+    return e.xreplace(dict(zip(RHO, JOINT)) | {L: LENGTH})
+
+
+def ik_program() -> Program:
+    """Eq. (3) with the checks of the runtime: finite input, C_L (outside below -tolerance), serial singularity."""
+    unit = dict(zip(P, UNIT)) | {L: 1}
+    margins = tuple(e.subs(unit) for e in serial_margins())
+    X, Lp = tuple(plain(s) for s in P), plain(L)
+    return Program(
+        name="checked_inverse_kinematics",
+        c_name="orthoglide_inverse_kinematics",
+        doc="Joint values rho of the tool point p, eq. (3), checked; in C on the branch s = (+1, +1, +1).",
+        inputs=(
+            Arg("p", X, "tool point (px, py, pz), in the unit of L"),
+            Arg("L", (Lp,), "link length, 0 < L <= MAX_LENGTH"),
+            Arg("s", S, "configuration indices, +1 or -1 each"),
+        ),
+        outputs=(Out("rho", tuple(Lp * (UNIT[i] + S[i] * sp.sqrt(MARGIN[i])) for i in range(3)), ("rho_x", "rho_y", "rho_z"), "joint values"),),
+        steps=(
+            Require(finite(*X, Lp) & (Lp > 0) & (Lp <= BIG), INVALID_INPUT, "p finite, 0 < L <= MAX_LENGTH"),
+            Let(tuple(zip(UNIT, (x / Lp for x in X))), "eq. (3) is homogeneous: solved at the unit point p / L"),
+            Let(tuple(zip(MARGIN, margins)), "eq. (3): the radicands over L^2, cos^2 of the angle between each bar and its axis"),
+            Require(sp.And(*(mi >= -TOL for mi in MARGIN)), OUTSIDE_WORKSPACE, "eq. (3): p inside the cylinders C_L, every radicand over L^2 >= -tolerance"),
+            Require(sp.And(*(mi > TOL for mi in MARGIN)), SERIAL_SINGULARITY, "eq. (3): every radicand over L^2 > tolerance, no bar orthogonal to its axis"),
+        ),
+        fixed=tuple((si, sp.Integer(1)) for si in S),
+    )
+
+
+def dk_program() -> Program:
+    """Eq. (4) with the checks of the runtime: joint values in (0, 2L], R_L (a compensated discriminant),
+    the parallel singularity (|det J^-1| at the solution, a quantity linear in the distance to it)."""
+    R, Lp = tuple(plain(s) for s in RHO), plain(L)
+    joints = tuple(p * SCALE for p in R)
+    inside = sp.And(*(r > 0 for r in R), *(r <= 2 * Lp for r in R), *(r >= SMALL * Lp for r in R))
+    t_scaled = (m * ROOT - 1) / (2 * TSUM)
+    return Program(
+        name="checked_direct_kinematics",
+        c_name="orthoglide_direct_kinematics",
+        doc="Tool point p of the joint values rho, eq. (4), checked; in C in the assembly mode m = -1 of the isotropic point.",
+        inputs=(
+            Arg("rho", R, "joint values (rho_x, rho_y, rho_z), SMALLEST_JOINT L <= rho_i <= 2L (eq. 2)"),
+            Arg("L", (Lp,), "link length, 0 < L <= MAX_LENGTH"),
+            Arg("m", (m,), "assembly mode, -1 (below the plane through the joint centres) or +1"),
+        ),
+        outputs=(Out("p", tuple(a / SCALE for a in POINT), ("px", "py", "pz"), "tool point"),),
+        steps=(
+            Require(finite(*R, Lp) & (Lp > 0) & (Lp <= BIG), INVALID_INPUT, "rho finite, 0 < L <= MAX_LENGTH"),
+            Require(inside, INVALID_INPUT, "eq. (2): SMALLEST_JOINT L <= rho_i <= 2L"),
+            Let(((SCALE, ExponentScale(Lp)), *zip(JOINT, joints), (LENGTH, Lp * SCALE)), "lengths scaled by a power of two: exact, L in [1/2, 1)"),
+            Compensated(DISC, _scaled(discriminant_over_b()), "eq. (4): (B^2 - 4AC)/B = e3 - e2 (e1 - 4 L^2) in the a_i = rho_i^2"),
+            Require(DISC >= 0, OUTSIDE_WORKSPACE, "eq. (4): rho in the region R_L, B^2 >= 4AC"),
+            Let(
+                (
+                    (ROOT, sp.sqrt(DISC) / (JOINT[0] * JOINT[1] * JOINT[2])),
+                    (TSUM, sum(1 / j**2 for j in JOINT)),
+                    (TVAL, t_scaled),
+                    *((POINT[i], JOINT[i] / 2 + TVAL / JOINT[i]) for i in range(3)),
+                ),
+                "eq. (4): t = (-B + m sqrt(B^2 - 4AC))/(2A) = (m root - 1)/(2T), root = sqrt(B^2 - 4AC)/B, T = A/B",
+            ),
+            Let(
+                ((DET, m * JOINT[0] * JOINT[1] * JOINT[2] * ROOT / (2 * sp.prod(POINT[i] - JOINT[i] for i in range(3)))),),
+                "eq. (6) at the solution: det J^-1 = m rho_x rho_y rho_z root / (2 prod(p_i - rho_i)), by eq4-index-m",
+            ),
+            Require(sp.Abs(DET) > TOL, PARALLEL_SINGULARITY, "eq. (6): |det J^-1| at the solution > tolerance"),
+        ),
+        fixed=((m, sp.Integer(-1)),),
+    )
+
+
+def _program_claims() -> Iterator[Claim]:
+    ik = inverse_kinematics()
+    unit_ik = [L * (P[i] / L + S[i] * sp.sqrt(serial_margins()[i].subs(L, 1).subs(dict(zip(P, P / L))))) for i in range(3)]
+    ik_ok = all(sp.simplify(a - b) == 0 for a, b in zip(unit_ik, ik))
+    cosines = [sp.simplify(serial_margins()[i] - (ik[i] - P[i]) ** 2 / L**2) for i in range(3)]
+    yield verdict_from(
+        "eq3-checked",
+        SECTION_IK,
+        "The checked inverse kinematics: rho = L (u + s sqrt(m)), u = p/L, m_i the radicand of (3) over L^2",
+        "(the printed (3))",
+        f"m = {text(list(serial_margins()))}; L (u_i + s_i sqrt(m_i)) = (3): {ik_ok}",
+        holds=ik_ok and all(c.subs(S[0] ** 2, 1).subs(S[1] ** 2, 1).subs(S[2] ** 2, 1) == 0 for c in cosines),
+        method="symbolic",
+        evidence=(
+            "the generated checked_inverse_kinematics and the C target compute (3) at the unit point and scale by L; "
+            "m_i = (rho_i - p_i)^2/L^2 = (p_i - rho_i)^2/|p - rho_i e_i|^2 on eq. (1), the squared cosine of the angle "
+            "between bar i and its axis: the serial singularity is m_i = 0 and the cylinder C_L of leg i is m_i >= 0"
+        ),
+    )
+    A, B, C = quadratic_in_t()
+    margin_ok = sp.simplify(discriminant_over_b() / B - existence_margin()) == 0 and sp.expand(B - sp.prod(r**2 for r in RHO)) == 0
+    root = sp.sqrt(existence_margin())
+    near_rho0 = {r: (sp.Rational(9, 10), sp.Rational(11, 10)) for r in RHO} | {L: (1, 1)}  # a numeric fallback's domain, around the isotropic point
+    t_check = check_equal(t_roots(), (m * root - 1) / (2 * (A / B)), near_rho0)
+    p = direct_kinematics()
+    numerator = rx * ry * rz * (sum(p[i] / RHO[i] for i in range(3)) - 1)
+    det_check = check_equal(numerator, m * rx * ry * rz * root / 2, near_rho0)
+    yield verdict_from(
+        "eq4-checked",
+        SECTION_DK,
+        "The checked direct kinematics: R_L by a compensated polynomial, the refusal zone on |det J^-1| (linear in the distance)",
+        "(the printed (4) and the region R_L)",
+        "(B^2 - 4AC)/B = e3 - e2 (e1 - 4L^2), a_i = rho_i^2; t = (m root - 1)/(2T) with root = sqrt(B^2 - 4AC)/B, T = A/B = sum rho_i^-2; "
+        "det J^-1 at the solution = m rho_x rho_y rho_z root / (2 prod(p_i - rho_i))",
+        holds=margin_ok and t_check.equal and det_check.equal and sp.simplify(A / B - sum(1 / r**2 for r in RHO)) == 0,
+        method="symbolic" if margin_ok and t_check.method == det_check.method == "symbolic" else "numeric",
+        evidence=(
+            f"(B^2 - 4AC)/B from the derived A, B, C equals e3 - e2 (e1 - 4 L^2) ({margin_ok}), B = (rx ry rz)^2 > 0. "
+            "The generated checked_direct_kinematics and the C target scale rho and L by a power of two (exactly), evaluate this "
+            "polynomial in double-double arithmetic (so that its sign, R_L, and its square root are right to a few units in "
+            "the last place for the given doubles, however close to the border), then t and p by (4). The parallel singularity "
+            "is refused where |det J^-1| <= tolerance, det J^-1 = rx ry rz (px/rx + py/ry + pz/rz - 1)/prod(p_i - rho_i) and "
+            "px/rx + py/ry + pz/rz - 1 = m root/2 on the solution (eq4-index-m): t: " + t_check.evidence + "; numerator: " + det_check.evidence
+        ),
+    )
 
 
 def _model_claims() -> Iterator[Claim]:
@@ -210,15 +360,18 @@ def _dk_claims() -> Iterator[Claim]:
 
 
 def claims() -> list[Claim]:
-    return [*_model_claims(), *_ik_claims(), *_dk_claims()]
+    return [*_model_claims(), *_ik_claims(), *_dk_claims(), *_program_claims()]
 
 
 def module() -> Module:
     sx, sy, sz = S
+    point = ("x coordinate of the tool point p", "y coordinate of p", "z coordinate of p")
+    joints = ("joint value rho_x", "joint value rho_y", "joint value rho_z")
+    programs = (ik_program(), dk_program())
     return Module(
         name="kinematics",
         source="kinematics",
-        doc="Inverse and direct kinematics of the Orthoglide, eqs. (3)-(4), derived from eq. (1).",
+        doc="Inverse and direct kinematics of the Orthoglide, eqs. (3)-(4), derived from eq. (1), plain and checked.",
         functions=(
             Function(
                 "inverse_kinematics",
@@ -228,6 +381,8 @@ def module() -> Module:
                 "s_x, s_y, s_z in {+1, -1} are the configuration indices; (+1, +1, +1) is the\n"
                 "only branch meeting the joint limits (2) inside the sphere |p| < L.",
                 arg_names=("px", "py", "pz", "L", "sx", "sy", "sz"),
+                args_doc=(*point, "link length", "configuration index of leg x, +1 or -1", "of leg y", "of leg z"),
+                returns="(rho_x, rho_y, rho_z): the joint values (NaN outside the cylinders C_L: unchecked)",
             ),
             Function(
                 "direct_kinematics",
@@ -237,6 +392,8 @@ def module() -> Module:
                 "m = -1 is the assembly mode of the isotropic point (below the plane through the\n"
                 "joint centres), m = +1 the other one.",
                 arg_names=("rx", "ry", "rz", "L", "m"),
+                args_doc=(*joints, "link length", "assembly mode, +1 or -1"),
+                returns="(px, py, pz): the tool point (NaN outside the region R_L: unchecked)",
             ),
             Function(
                 "direct_kinematics_margin",
@@ -244,6 +401,10 @@ def module() -> Module:
                 existence_margin(),
                 "(B^2 - 4AC)/B^2 of eq. (4): >= 0 on the existence region R_L, 0 on the parallel singularity.",
                 arg_names=("rx", "ry", "rz", "L"),
+                args_doc=(*joints, "link length"),
+                returns="the margin, quadratic in the distance to the border of R_L (negative outside)",
             ),
         ),
+        programs=programs,
+        imports=checks.imports(programs),
     )

@@ -28,3 +28,13 @@ def constraint_equations(p: sp.Matrix = P, rho: sp.Matrix = RHO, length: sp.Expr
 def bar(i: int, p: sp.Matrix = P, rho: sp.Matrix = RHO) -> sp.Matrix:
     """The bar vector of leg i, from its prismatic joint (rho_i e_i) to the tool point."""
     return p - rho[i] * sp.eye(3)[:, i]
+
+
+# Assumption-free copies, for the checked programs of the code generator: there a requirement such as
+# rho_x > 0 must stay a comparison to be printed, where SymPy would evaluate it to True for positive rx.
+PLAIN = {s: sp.Symbol(s.name) for s in (px, py, pz, rx, ry, rz, L)}
+
+
+def plain(e: sp.Basic) -> sp.Basic:
+    """`e` in the assumption-free symbols (PLAIN)."""
+    return e.xreplace(PLAIN)

@@ -34,12 +34,14 @@ from __future__ import annotations
 from collections.abc import Iterator
 from functools import cache
 
+import mpmath
 import sympy as sp
 
+from . import checks, jacobian
 from . import evidence as stored_evidence
-from . import jacobian
 from .claims import Claim, text, verdict_from
-from .codegen import Function, Module
+from .codegen import Blend, Function, Let, Module, Out, Parameter, Program, Refine
+from .codegen.source import Step
 from .model import px, py, pz, rx, ry, rz
 
 SECTION = "4.3"
@@ -215,11 +217,231 @@ def _root_checks() -> list[tuple[str, bool]]:
     ]
 
 
+# --- the checked kernel: the factors for the numpy and C targets ------------------------------------
+
+REPAIR = Parameter(
+    sp.Symbol("REPAIR_RATIO"),
+    sp.Float(32.0),
+    "Where both forms of sigma2 lose more than REPAIR_RATIO units in its last place (the gap: about sigma1/sigma2), sigma2 "
+    "is recomputed as the largest root of adj M over sigma1.",
+)
+TINY = Parameter(
+    sp.Symbol("TINY"),
+    sp.Float(2.2250738585072014e-308),
+    "The smallest normal double: a floor under T2^2 (M = c I at T2 = 0, where cos and sin 3theta are 0/0).",
+)
+PARAMETERS = (REPAIR, TINY)
+QUAD_WEIGHT = 16  # the error of sigma2 from sigma2 + sigma3, in units of (sigma2 + sigma3)/(2 (sigma2 - sigma3)) (measured)
+TRISECTION_DEGREE = 10  # of the polynomial start of cos(acos(x)/3) on [0, 1]: error 4e-11, then one Newton step
+
+
+@cache
+def trisection_polynomial() -> tuple[sp.Float, ...]:
+    """Coefficients (ascending, in t = 2x - 1, rounded to doubles) of the Chebyshev interpolant of cos(acos(x)/3)
+    on [0, 1], at 50 digits: the largest root of 4c^3 - 3c = x. Analytic on the interval (its nearest singularity,
+    x = -1, is a double root), so the error falls like 5.8^-n."""
+    n = TRISECTION_DEGREE
+    tt = sp.Symbol("t")
+    with mpmath.workdps(50):
+        nodes = [mpmath.cos(mpmath.pi * (k + mpmath.mpf(1) / 2) / (n + 1)) for k in range(n + 1)]
+        values = [mpmath.cos(mpmath.acos((node + 1) / 2) / 3) for node in nodes]
+        angle = [mpmath.pi * (k + mpmath.mpf(1) / 2) / (n + 1) for k in range(n + 1)]
+        cheb = [2 * mpmath.fsum(v * mpmath.cos(j * a) for a, v in zip(angle, values)) / (n + 1) for j in range(n + 1)]
+        cheb[0] /= 2
+        monomial = [mpmath.mpf(0)] * (n + 1)
+        for j, a in enumerate(cheb):
+            for k, c in enumerate(sp.Poly(sp.chebyshevt(j, tt), tt).all_coeffs()[::-1]):
+                monomial[k] += a * int(c)
+        return tuple(sp.Float(float(c)) for c in monomial)
+
+
+def trisection_steps(x: sp.Symbol, y: sp.Symbol, c: sp.Symbol, s: sp.Symbol, prefix: str) -> tuple[Step, ...]:
+    """(c, s) = (cos theta, sin theta) for (x, y) = (cos 3theta, sin 3theta), 3theta in [0, pi]: the trigonometric
+    solution of the cubic without a trigonometric function (libm's atan2 and sin cost more than the whole rest).
+
+    With x0 = |x| (3theta0 in [0, pi/2], theta0 in [0, pi/6]): c0 = cos theta0, the root of 4c^3 - 3c = x0, from
+    `trisection_polynomial` (error d below 4e-11) and one Newton step (4c^3 - 3c has slope 6 to 9 there: error 2 d^2);
+    s0 = sin theta0 = y/(4c0^2 - 1), the divisor in [2, 3] (relative accuracy for tiny theta), with the Newton step's
+    reciprocal corrected to first order in the step (error 16 d^2). For x < 0, theta = pi/3 - theta0."""
+    x0, tt, c0, r, c1, s0, neg = sp.symbols(f"{prefix}x0 {prefix}t {prefix}c0 {prefix}r {prefix}c1 {prefix}s0 {prefix}neg")
+    horner = sp.Integer(0)
+    for a in reversed(trisection_polynomial()):
+        horner = a + tt * horner if horner != 0 else a
+    half3 = sp.sqrt(3) / 2
+    return (
+        Let(
+            (
+                (x0, sp.Abs(x)),
+                (tt, 2 * x0 - 1),
+                (c0, horner),
+                (r, 1 / (4 * c0**2 - 1)),
+                (c1, c0 - (c0 * (4 * c0**2 - 3) - x0) * r / 3),
+                (s0, y * r * (1 - 8 * c0 * (c1 - c0) * r)),
+                (neg, sp.Piecewise((1, x < 0), (0, True))),
+                (c, (1 - neg / 2) * c1 + half3 * neg * s0),
+                (s, half3 * neg * c1 + (1 - 3 * neg / 2) * s0),
+            ),
+            "cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0",
+        ),
+    )
+
+
+def largest_root_steps(trace: sp.Expr, diag: tuple[sp.Expr, ...], off: tuple[sp.Expr, ...], prefix: str) -> tuple[tuple[Step, ...], dict[str, sp.Symbol]]:
+    """Steps giving the largest eigenvalue `{prefix}max` of the symmetric matrix with diagonal `diag` (of sum `trace`)
+    and off-diagonal `off` (01, 02, 12), and the names of its T2, t, cos theta, sin theta: the trigonometric
+    solution of `roots` on the deviator B (diag - trace/3), with W2 a sum of squares (accurate at double roots)."""
+    names = "b0 b1 b2 m01 m02 m12 e00 e11 e22 e01 e02 e12 T2 T3 h w00 w11 w22 w01 w02 w12 W2 rt q x y cos_theta sin_theta t largest"
+    n = {k: sp.Symbol(prefix + k) for k in names.split()}
+    b0_, b1_, b2_, m01_, m02_, m12_ = (n[k] for k in "b0 b1 b2 m01 m02 m12".split())
+    mean = sp.Symbol(prefix + "mean")
+    steps: list[Step] = [
+        Let(((mean, trace / 3), *zip((b0_, b1_, b2_), (d - mean for d in diag)), *zip((m01_, m02_, m12_), off)), "the deviator B: M = (trace/3) I + B"),
+        Let(
+            (
+                (n["e00"], b0_**2 + m01_**2 + m02_**2),
+                (n["e11"], b1_**2 + m01_**2 + m12_**2),
+                (n["e22"], b2_**2 + m02_**2 + m12_**2),
+                (n["e01"], m02_ * m12_ - b2_ * m01_),
+                (n["e02"], m01_ * m12_ - b1_ * m02_),
+                (n["e12"], m01_ * m02_ - b0_ * m12_),
+                (n["T2"], n["e00"] + n["e11"] + n["e22"]),
+                (n["T3"], b0_ * n["e00"] + b1_ * n["e11"] + b2_ * n["e22"] + 2 * (m01_ * n["e01"] + m02_ * n["e02"] + m12_ * n["e12"])),
+                (n["h"], n["T2"] ** 2 / 3),
+                (n["w00"], n["T2"] * n["e00"] - n["T3"] * b0_ - n["h"]),
+                (n["w11"], n["T2"] * n["e11"] - n["T3"] * b1_ - n["h"]),
+                (n["w22"], n["T2"] * n["e22"] - n["T3"] * b2_ - n["h"]),
+                (n["w01"], n["T2"] * n["e01"] - n["T3"] * m01_),
+                (n["w02"], n["T2"] * n["e02"] - n["T3"] * m02_),
+                (n["w12"], n["T2"] * n["e12"] - n["T3"] * m12_),
+                (n["W2"], n["w00"] ** 2 + n["w11"] ** 2 + n["w22"] ** 2 + 2 * (n["w01"] ** 2 + n["w02"] ** 2 + n["w12"] ** 2)),
+            ),
+            "T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2",
+        ),
+        Let(
+            (
+                (n["rt"], sp.sqrt(n["T2"])),
+                (n["q"], 1 / sp.Max(n["T2"] ** 2, TINY.symbol)),
+                (n["x"], sp.sqrt(6) * n["T3"] * n["rt"] * n["q"]),
+                (n["y"], sp.sqrt(6) * sp.sqrt(n["W2"]) * n["q"]),
+            ),
+            "cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))",
+        ),
+        *trisection_steps(n["x"], n["y"], n["cos_theta"], n["sin_theta"], prefix + "tri_"),
+        Let(
+            ((n["t"], sp.sqrt(sp.Rational(2, 3)) * n["rt"]), (n["largest"], mean + n["t"] * n["cos_theta"])),
+            "the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)",
+        ),
+    ]
+    return tuple(steps), n
+
+
+def kernel_program() -> Program:
+    """The transmission factors at a pose (p, rho): eqs. (5)-(6) and Section 4.3 with the runtime's checks.
+
+    sigma1 from the trigonometric solution; sigma2 from whichever of two forms is accurate at the point: the gap
+    g = sigma2 - sigma3 (absolute error eps sigma1) or sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1 with the product
+    sigma2 sigma3 = c3/sigma1 (error eps sigma2/(sigma2 - sigma3)), c2 the sum of the squared 2x2 minors of J^-1;
+    where both lose more than REPAIR_RATIO (next to P1: sigma1 >> sigma2 ~ sigma3), sigma2 from adj M."""
+    X, U, SQ, TAN2 = jacobian.X, jacobian.U, jacobian.SQ, jacobian.TAN2
+    m01_ = U[0] * (U[1] * SQ[2] + X[1]) + U[1] * X[0]
+    m02_ = U[0] * (U[2] * SQ[1] + X[2]) + U[2] * X[0]
+    m12_ = U[1] * (U[2] * SQ[0] + X[2]) + U[2] * X[1]
+    tan_sum = sp.Symbol("tan2_sum")
+    gram, g = largest_root_steps(tan_sum, tuple(TAN2), (m01_, m02_, m12_), "")
+    s1, s2, gap, c3_, p23, s2_gap, s23, disc23, root23, s2_quad = sp.symbols("sigma1 sigma2 gap c3 p23 sigma2_gap s23 disc23 root23 sigma2_quad")
+    # C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): c2 = ||C||_F^2, adj M = C C^T
+    cof = jacobian.COF
+    v = sp.symbols("v0 v1 v2")
+    norms = sp.symbols("n0 n1 n2")
+    dots = {(i, j): sp.Symbol(f"g{i}{j}") for i in range(3) for j in range(i + 1, 3)}
+    adj = {(i, j): sp.Symbol(f"adj{i}{j}") for i in range(3) for j in range(i, 3)}
+    c2_, product = sp.symbols("c2 product")
+    adj_steps, a = largest_root_steps(c2_, (adj[0, 0], adj[1, 1], adj[2, 2]), (adj[0, 1], adj[0, 2], adj[1, 2]), "adj_")
+    repair = Refine(
+        (s1 > REPAIR.symbol * s2_gap) & (QUAD_WEIGHT * s23 > 2 * REPAIR.symbol * root23),
+        (
+            Let(
+                (
+                    *((dots[i, j], sum(cof[i, k] * cof[j, k] for k in range(3))) for i, j in dots),
+                    *((adj[i, i], v[i] ** 2 * norms[i]) for i in range(3)),
+                    *((adj[i, j], v[i] * v[j] * dots[i, j]) for i, j in dots),
+                ),
+                "adj M = C C^T, its rows' dot products",
+            ),
+            *adj_steps,
+            Let(((product, a["largest"]), (s2, product / s1)), "sigma2 = (sigma1 sigma2)/sigma1, sigma1 sigma2 the largest root of adj M"),
+        ),
+        "where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M",
+    )
+    l0, l1, l2, r1, r2, k12, lo, hi, mid0 = sp.symbols("l0 l1 l2 r1 r2 k12 lo hi mid0")
+    steps = (
+        *jacobian.pose_steps(parallel=True),
+        Let(((tan_sum, TAN2[0] + TAN2[1] + TAN2[2]),), "M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest"),
+        *gram,
+        Let(
+            (
+                *((cof[i, j], jacobian.cofactors()[i, j]) for i in range(3) for j in range(3)),
+                (v[0], U[1] * U[2]),
+                (v[1], U[0] * U[2]),
+                (v[2], U[0] * U[1]),
+                *((norms[i], sum(cof[i, k] ** 2 for k in range(3))) for i in range(3)),
+                (c2_, sum(v[i] ** 2 * norms[i] for i in range(3))),
+            ),
+            "c2 = ||C||_F^2, C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): the squared 2x2 minors summed (no cancellation)",
+        ),
+        Let(
+            (
+                (s1, 1 + g["largest"]),
+                (c3_, jacobian.DETJ**2),
+                (p23, c3_ / s1),
+                (gap, sp.sqrt(3) * g["t"] * g["sin_theta"]),
+                (s2_gap, (gap + sp.sqrt(gap**2 + 4 * p23)) / 2),
+                (s23, (c2_ - p23) / s1),
+                (disc23, sp.Max(s23**2 - 4 * p23, 0)),
+                (root23, sp.sqrt(disc23)),
+                (s2_quad, (s23 + root23) / 2),
+                (s2, Blend(QUAD_WEIGHT * s23 * s2_gap < 2 * s1 * root23, s2_quad, s2_gap)),
+            ),
+            "sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: "
+            "the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1",
+        ),
+        repair,
+        Let(
+            (
+                (r1, sp.sqrt(s1)),
+                (r2, sp.sqrt(s2)),
+                (k12, 1 / (r1 * r2)),
+                (l0, r2 * k12),
+                (l1, r1 * k12),
+                (l2, r1 * r2 / sp.Abs(jacobian.DETJ)),
+                (lo, sp.Min(l0, l1)),
+                (hi, sp.Max(l0, l1)),
+                (mid0, sp.Min(hi, l2)),
+            ),
+            "the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)",
+        ),
+    )
+    return Program(
+        name="checked_transmission_factors",
+        c_name="orthoglide_transmission_factors",
+        doc="Velocity transmission factors at the pose (p, rho), ascending: the singular values of J (Section 4.3), checked.",
+        inputs=jacobian.pose_inputs(),
+        outputs=(Out("factors", (sp.Min(lo, mid0), sp.Max(lo, mid0), sp.Max(hi, l2)), ("lambda_min", "lambda_mid", "lambda_max"), "the factors, ascending"),),
+        steps=steps,
+        batch="orthoglide_transmission_factors_batch",
+        batch_doc="The kernel of a workspace scan: rho from orthoglide_inverse_kinematics, or from encoders.",
+    )
+
+
+def _kernel_claims() -> Iterator[Claim]:
+    yield from ()
+
+
 def claims() -> Iterator[Claim]:
     residuals = charpoly_residuals()
     det_R = R.det().xreplace(inverse_jacobian_entries()).xreplace(dict(zip(ROW_SCALES, row_scales())))
     eq6 = sp.cancel(det_R - jacobian.inverse_jacobian_det()) == 0
-    checks = _root_checks()
+    root_checks = _root_checks()
     yield verdict_from(
         "sec4.3-transmission-factors",
         SECTION,
@@ -227,7 +449,7 @@ def claims() -> Iterator[Claim]:
         "the deviation of lambda(p, e) = ||J^-1(p) e||^-1 for fixed p is bounded by the smallest and largest singular values of J",
         "det(x I - J^-1 J^-T) = x^3 - c1 x^2 + c2 x - c3 with c1 = ||J^-1||_F^2, c2 = sum of the squared 2x2 minors "
         "of J^-1, c3 = (det J^-1)^2 from eq. (6); lambda(p, e) ranges over [sigma_1^(-1/2), sigma_3^(-1/2)]",
-        holds=all(r == 0 for rs in residuals.values() for r in rs) and eq6 and all(ok for _, ok in checks),
+        holds=all(r == 0 for rs in residuals.values() for r in rs) and eq6 and all(ok for _, ok in root_checks),
         method="symbolic",
         evidence=(
             "||J^-1 e||^2 = e^T (J^-T J^-1) e is a Rayleigh quotient, so over unit e it ranges over the eigenvalues of "
@@ -235,13 +457,19 @@ def claims() -> Iterator[Claim]:
             "sympy charpoly minus the closed forms, expanded: "
             + "; ".join(f"{name}: {text(rs)}" for name, rs in residuals.items())
             + f"; det R equals the derived (6): {eq6}. Root formulas (generated/transmission.py): "
-            + "; ".join(f"{name}: {'identity' if ok else 'FAILS'}" for name, ok in checks)
+            + "; ".join(f"{name}: {'identity' if ok else 'FAILS'}" for name, ok in root_checks)
         ),
     )
+    yield from _kernel_claims()
     yield from stored_evidence.claims()
 
 
+POSE_DOC = ("x coordinate of the tool point p", "y coordinate of p", "z coordinate of p", "joint value rho_x (eq. 3)", "joint value rho_y", "joint value rho_z")
+POINT_DOC = (*POSE_DOC[:3], "row scale ux = 1/(px - rho_x)", "row scale uy", "row scale uz")
+
+
 def module() -> Module:
+    programs = (kernel_program(),)
     entries = inverse_jacobian_entries()
     point = (px, py, pz, *ROW_SCALES)
     point_names = ("px", "py", "pz", "ux", "uy", "uz")
@@ -269,6 +497,8 @@ def module() -> Module:
                 "(ux, uy, uz) = 1/(p_i - rho_i): row i of J^-1 (eq. 5) is u_i (p - rho_i e_i), the bar vector\n"
                 "over its axial part (infinite on the serial singularity).",
                 ("px", "py", "pz", "rx", "ry", "rz"),
+                POSE_DOC,
+                "(ux, uy, uz), the row scales",
             ),
             Function(
                 "gram_split",
@@ -278,6 +508,8 @@ def module() -> Module:
                 "(b0, b1, b2) and off-diagonal (m01, m02, m12); c1 = ||J^-1||_F^2. From the tool point p and the\n"
                 "row scales u: J^-1 = I + (p_j u_i), eq. (5). Sums of squares: no cancellation in c1 or in B's diagonal.",
                 point_names,
+                POINT_DOC,
+                "(c1, b0, b1, b2, m01, m02, m12): the trace of M and the entries of its deviator",
             ),
             Function(
                 "adjugate_split",
@@ -287,6 +519,8 @@ def module() -> Module:
                 "(its entries the 2x2 minors); c2 = ||C||_F^2 is the second coefficient of det(x I - M).\n"
                 "det(x I - adj M) = x^3 - c2 x^2 + c1 c3 x - c3^2: its largest root is sigma1 sigma2.",
                 point_names,
+                POINT_DOC,
+                "(c2, b0, b1, b2, m01, m02, m12): the trace of adj M and the entries of its deviator",
             ),
             Function(
                 "deviator_invariants",
@@ -296,6 +530,8 @@ def module() -> Module:
                 "W2 = T2^4/6 - T2 T3^2 = T2 (T2^3/2 - 3 T3^2)/3, the discriminant times T2/3, as a sum of squares:\n"
                 "it stays accurate where the matrix has a (near-)double eigenvalue.",
                 split_names[1:],
+                ("diagonal entry 0 of the traceless B", "diagonal entry 1", "diagonal entry 2", "entry (0, 1)", "entry (0, 2)", "entry (1, 2)"),
+                "(T2, T3, W2)",
             ),
             Function(
                 "largest_roots",
@@ -307,6 +543,8 @@ def module() -> Module:
                 "solution of the depressed cubic); sigma2 = (g + sqrt(g^2 + 4 c3/sigma1))/2 from the gap\n"
                 "g = sigma2 - sigma3 = sqrt(3) t sin(theta): relative rounding error about eps sigma1/sigma2.",
                 ("c1", "T2", "T3", "W2", "c3"),
+                ("trace of the matrix", "tr B^2 of its deviator", "tr B^3", "|W|_F^2", "its determinant"),
+                "(sigma1, sigma2), the two largest roots",
             ),
             Function(
                 "transmission_factors_from_roots",
@@ -316,6 +554,11 @@ def module() -> Module:
                 "of det(x I - J^-1 J^-T), with sigma3 = c3/(sigma1 sigma2) (Section 4.3). lambda_max is infinite on\n"
                 "the parallel singularity (c3 = 0).",
                 ("sigma1", "sigma2", "c3"),
+                ("the largest root of det(x I - J^-1 J^-T)", "the second", "(det J^-1)^2"),
+                "(lambda_min, lambda_mid, lambda_max), the factors ascending",
             ),
         ),
+        parameters=PARAMETERS,
+        programs=programs,
+        imports=checks.imports(programs, ("jacobian", jacobian.PARAMETERS)),
     )

@@ -4,13 +4,19 @@
 """
 import numpy
 
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
 
-def q_point_singular_values(r):
+
+def q_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
     """Singular values of J^-1 at the Q point whose x joint is at the limit r (L = 1), Section 5.1.
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     Q+ point and rho_min for the Q- point.
     """
+
+    # Total ops: 17
+
     # Intermediate terms (3)
     _x0 = r - numpy.sqrt(3 - 2*r**2)
     _x1 = _x0/numpy.sqrt(9 - 2*_x0**2)
@@ -24,33 +30,40 @@ def q_point_singular_values(r):
     )
 
 
-def q_point_coordinate(r):
+def q_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the Q point (a, a, a) at the joint limit r (L = 1).
     """
+
+    # Total ops: 7
+
     # Intermediate terms (0)
 
     # Output terms
     return (1/3)*(r - numpy.sqrt(3 - 2*r**2))
 
 
-def r_point_singular_values(r):
+def r_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
     """Singular values of J^-1 at the R point whose x joint is at the limit r (L = 1), Section 5.1.
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     R+ point and rho_min for the R- point.
     """
-    # Intermediate terms (14)
+
+    # Total ops: 67
+
+    # Intermediate terms (15)
     _x0 = r - numpy.sqrt(2 - r**2)
     _x1 = _x0**2
     _x2 = _x1 - 4
     _x3 = -_x2
     _x4 = _x0/numpy.sqrt(_x3)
     _x5 = _x4 + 1
-    _x6 = _x2**(-1.0)
-    _x7 = _x0**4/_x2**2
-    _x8 = _x0**3
-    _x9 = _x3**(-3/2)
-    _x10 = _x4*numpy.sqrt(-_x0**6/_x2**3 - 4*_x0**5/_x3**(5/2) + 7*_x1*_x6 - 12*_x4 - 2*_x7 + 16*_x8*_x9 + 12)
+    _x6 = 1/_x2
+    _x14 = _x1/_x2
+    _x7 = _x14**2
+    _x8 = _x0*_x1
+    _x9 = (1/(_x3*numpy.sqrt(_x3)))
+    _x10 = _x4*numpy.sqrt(-4*_x0*_x1**2/(_x3**2*numpy.sqrt(_x3)) + 7*_x1*_x6 - (_x14**2*_x14) - 12*_x4 - 2*_x7 + 16*_x8*_x9 + 12)
     _x11 = _x1*_x6 + 2*_x4 + _x7 - 2*_x8*_x9 - 2
     _x12 = 1/(_x5*(1 - _x4))
     _x13 = (1/2)*numpy.sqrt(2)
@@ -63,21 +76,27 @@ def r_point_singular_values(r):
     )
 
 
-def r_point_coordinate(r):
+def r_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the R point (a, a, 0) at the joint limit r (L = 1).
     """
+
+    # Total ops: 6
+
     # Intermediate terms (0)
 
     # Output terms
     return (1/2)*(r - numpy.sqrt(2 - r**2))
 
 
-def s_point_singular_values(r):
+def s_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
     """Singular values of J^-1 at the S point whose x joint is at the limit r (L = 1), Section 5.1.
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     S+ point and rho_min for the S- point.
     """
+
+    # Total ops: 20
+
     # Intermediate terms (5)
     _x0 = r - 1
     _x1 = _x0**2
@@ -93,9 +112,12 @@ def s_point_singular_values(r):
     )
 
 
-def s_point_coordinate(r):
+def s_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the S point (a, 0, 0) at the joint limit r (L = 1).
     """
+
+    # Total ops: 1
+
     # Intermediate terms (0)
 
     # Output terms

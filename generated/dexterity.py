@@ -4,45 +4,61 @@
 """
 import numpy
 
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
 
-def qaxis_manipulability(chi):
+
+def qaxis_manipulability(chi: Real) -> Real:
     """w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).
     """
-    # Intermediate terms (0)
+
+    # Total ops: 6
+
+    # Intermediate terms (1)
+    _x0 = chi - 1
 
     # Output terms
-    return (chi - 1)**2*abs(2*chi + 1)
+    return _x0**2*abs(2*chi + 1)
 
 
-def qaxis_condition_number(chi):
+def qaxis_condition_number(chi: Real) -> Real:
     """cond(J^-1(chi)) on the Q-axis, eq. (13): ratio of the eigenvalues 1 + 2chi and 1 - chi.
     """
+
+    # Total ops: 8
+
     # Intermediate terms (2)
     _x0 = chi - 1
     _x1 = 2*chi + 1
 
     # Output terms
-    return numpy.select([numpy.greater_equal(chi, 0),True], [-_x1/_x0,-_x0/_x1], default=numpy.nan)
+    return numpy.where((chi >= 0), -_x1/_x0, -_x0/_x1)
 
 
-def qaxis_transmission_factors(chi):
+def qaxis_transmission_factors(chi: Real) -> tuple[Real, Real]:
     """Velocity transmission factors on the Q-axis, Section 4.3 (eq. 15): (along the axis,
     across it) = (1/(1 + 2chi), 1/(1 - chi)), the inverse eigenvalues of J^-1(chi).
     """
+
+    # Total ops: 6
+
     # Intermediate terms (0)
 
     # Output terms
     return (
-        (2*chi + 1)**(-1.0),
+        1/(2*chi + 1),
         -1/(chi - 1),
     )
 
 
-def chi_range_from_manipulability(Delta):
+def chi_range_from_manipulability(Delta: Real) -> tuple[Real, Real]:
     """(chi1, chi2) with w >= Delta on [chi1, chi2], 0 < Delta < 1: the roots of the cubic (10)
     closest to zero. ERRATUM eq. (10): chi2 = 1/2 + cos(phi/3 + pi/3), not cos(phi/3 - pi/3)
     (that is the third root, in (1, 3/2)); phi = acos(1 - 2 Delta).
     """
+
+    # Total ops: 13
+
     # Intermediate terms (1)
     _x0 = numpy.arccos(1 - 2*Delta)
 
@@ -53,9 +69,12 @@ def chi_range_from_manipulability(Delta):
     )
 
 
-def chi_range_from_condition(delta):
+def chi_range_from_condition(delta: Real) -> tuple[Real, Real]:
     """(chi1, chi2) with cond <= delta on [chi1, chi2], delta > 1: the inverses of (13).
     """
+
+    # Total ops: 7
+
     # Intermediate terms (1)
     _x0 = delta - 1
 
@@ -66,12 +85,15 @@ def chi_range_from_condition(delta):
     )
 
 
-def chi_range_from_transmission(lambda_min, lambda_max):
+def chi_range_from_transmission(lambda_min: Real, lambda_max: Real) -> tuple[Real, Real]:
     """(chi1, chi2) with lambda_min <= lambda(rho, e) <= lambda_max, lambda_min < 1 < lambda_max.
     ERRATUM eq. (16): chi1 = max{1 - 1/lambda_min, (1/lambda_max - 1)/2},
     chi2 = min{1 - 1/lambda_max, (1/lambda_min - 1)/2} (the printed form bounds the
     eigenvalues of J^-1; the two agree when lambda_max = 1/lambda_min).
     """
+
+    # Total ops: 10
+
     # Intermediate terms (4)
     _x0 = (lambda_min - 1)/lambda_min
     _x1 = (lambda_max - 1)/lambda_max
@@ -80,6 +102,6 @@ def chi_range_from_transmission(lambda_min, lambda_max):
 
     # Output terms
     return (
-        numpy.select([numpy.greater_equal(_x0, _x2),True], [_x0,_x2], default=numpy.nan),
-        numpy.select([numpy.less_equal(_x1, _x3),True], [_x1,_x3], default=numpy.nan),
+        numpy.where((_x0 >= _x2), _x0, _x2),
+        numpy.where((_x1 <= _x3), _x1, _x3),
     )

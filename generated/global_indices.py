@@ -6,6 +6,9 @@ and the curves phi_QQ, phi_RQ (28), (30).
 """
 import numpy
 
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
+
 # root of 3*mu**3 - 17*mu**2 + 12*mu - 2 = 0 where the Q- and R- bounds of (36b) meet (not squared)
 mu_star = '0.538707493512651183224091983577019355168425333574775461736655'
 
@@ -34,29 +37,40 @@ mu_strategy1_singular = '0.52592735641930460669775992795422450472671036541638791
 CONSTANTS = ('mu_star', 'rho_SR', 'rho_RQ', 'mu_min_at_rho_SR', 'mu_min_at_rho_RQ', 'rho_min_at_mu_star', 'rho_max_at_mu_star', 'mu_strategy1_singular')
 
 
-def symmetric_rho_max(mu):
+def symmetric_rho_max(mu: Real) -> Real:
     """Upper joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36a).
     """
-    # Intermediate terms (0)
+
+    # Total ops: 12
+
+    # Intermediate terms (1)
+    _x0 = mu - 1
 
     # Output terms
-    return -1/2*numpy.sqrt(2)*(mu - 3)/numpy.sqrt((mu - 1)**2 + 2)
+    return -1/2*numpy.sqrt(2)*(mu - 3)/numpy.sqrt(_x0**2 + 2)
 
 
-def symmetric_rho_min(mu):
+def symmetric_rho_min(mu: Real) -> Real:
     """Lower joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36b):
     the Q- bound for mu >= mu*, the R- bound below.
     """
-    # Intermediate terms (1)
-    _x0 = (mu - 1)**2
+
+    # Total ops: 19
+
+    # Intermediate terms (2)
+    _x1 = mu - 1
+    _x0 = _x1**2
 
     # Output terms
     return numpy.maximum(mu/numpy.sqrt(_x0 + 1), (1/2)*numpy.sqrt(2)*(3*mu - 1)/numpy.sqrt(_x0 + 2*mu**2))
 
 
-def qq_curve(chi):
+def qq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_QQ, chi in (0, 1/4), eq. (28a).
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = chi**2
 
@@ -67,9 +81,12 @@ def qq_curve(chi):
     )
 
 
-def rq_curve(chi):
+def rq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_RQ, chi in (-1/2, 0), eq. (30a).
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = chi**2
 

@@ -15,26 +15,120 @@ adjugate_split and the same two stages, with c3 -> d**4) over sigma1.
 """
 import numpy
 
+from .checks import INVALID_INPUT, LARGEST_DOUBLE, PARALLEL_SINGULARITY, SERIAL_SINGULARITY, SINGULAR_TOLERANCE
 
-def row_scales(px, py, pz, rx, ry, rz):
+from .jacobian import CANCELLATION_LIMIT, SCALE_RANGE
+
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
+
+REPAIR_RATIO = 32.0
+"""Where both forms of sigma2 lose more than REPAIR_RATIO units in its last place (the gap: about sigma1/sigma2), sigma2 is recomputed as the largest root of adj M over sigma1."""
+
+TINY = 2.2250738585072014e-308
+"""The smallest normal double: a floor under T2^2 (M = c I at T2 = 0, where cos and sin 3theta are 0/0)."""
+
+SPLITTER = 134217729.0
+"""2^27 + 1: Veltkamp's split of a double into two 26-bit halves."""
+
+
+def _two_sum(a: Real, b: Real) -> tuple[Real, Real]:
+    """(s, e) with s = fl(a + b) and s + e = a + b exactly (Knuth)."""
+    s = a + b
+    v = s - a
+    return s, (a - (s - v)) + (b - v)
+
+
+def _two_product(a: Real, b: Real) -> tuple[Real, Real]:
+    """(p, e) with p = fl(a b) and p + e = a b exactly (Dekker, Veltkamp's split in 26-bit halves)."""
+    p = a * b
+    c = SPLITTER * a
+    ah = c - (c - a)
+    al = a - ah
+    c = SPLITTER * b
+    bh = c - (c - b)
+    bl = b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def _dd_add_d(x: tuple[Real, Real], b: Real) -> tuple[Real, Real]:
+    """The double-double x plus the double b."""
+    s, e = _two_sum(x[0], b)
+    return _two_sum(s, e + x[1])
+
+
+def _dd_add(x: tuple[Real, Real], y: tuple[Real, Real]) -> tuple[Real, Real]:
+    """The sum of the double-doubles x and y."""
+    s, e = _two_sum(x[0], y[0])
+    t, f = _two_sum(x[1], y[1])
+    s, e = _two_sum(s, e + t)
+    return _two_sum(s, e + f)
+
+
+def _dd_mul_d(x: tuple[Real, Real], b: Real) -> tuple[Real, Real]:
+    """The double-double x times the double b."""
+    p, e = _two_product(x[0], b)
+    return _two_sum(p, e + x[1] * b)
+
+
+def _dd_mul(x: tuple[Real, Real], y: tuple[Real, Real]) -> tuple[Real, Real]:
+    """The product of the double-doubles x and y."""
+    p, e = _two_product(x[0], y[0])
+    return _two_sum(p, e + (x[0] * y[1] + x[1] * y[0]))
+
+
+def _dd_scale(x: tuple[Real, Real], c: Real) -> tuple[Real, Real]:
+    """The double-double x times c, a power of two (exact)."""
+    return x[0] * c, x[1] * c
+
+
+def row_scales(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[Real, Real, Real]:
     """(ux, uy, uz) = 1/(p_i - rho_i): row i of J^-1 (eq. 5) is u_i (p - rho_i e_i), the bar vector
     over its axial part (infinite on the serial singularity).
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+        rx: joint value rho_x (eq. 3)
+        ry: joint value rho_y
+        rz: joint value rho_z
+
+    Returns:
+        (ux, uy, uz), the row scales
     """
+
+    # Total ops: 6
+
     # Intermediate terms (0)
 
     # Output terms
     return (
-        (px - rx)**(-1.0),
-        (py - ry)**(-1.0),
-        (pz - rz)**(-1.0),
+        1/(px - rx),
+        1/(py - ry),
+        1/(pz - rz),
     )
 
 
-def gram_split(px, py, pz, ux, uy, uz):
+def gram_split(px: Real, py: Real, pz: Real, ux: Real, uy: Real, uz: Real) -> tuple[Real, Real, Real, Real, Real, Real, Real]:
     """(c1, b0, b1, b2, m01, m02, m12): M = J^-1 J^-T = (c1/3) I + B, B traceless with diagonal
     (b0, b1, b2) and off-diagonal (m01, m02, m12); c1 = ||J^-1||_F^2. From the tool point p and the
     row scales u: J^-1 = I + (p_j u_i), eq. (5). Sums of squares: no cancellation in c1 or in B's diagonal.
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+        ux: row scale ux = 1/(px - rho_x)
+        uy: row scale uy
+        uz: row scale uz
+
+    Returns:
+        (c1, b0, b1, b2, m01, m02, m12): the trace of M and the entries of its deviator
     """
+
+    # Total ops: 67
+
     # Intermediate terms (10)
     _x0 = px**2
     _x1 = uz**2
@@ -59,11 +153,25 @@ def gram_split(px, py, pz, ux, uy, uz):
     )
 
 
-def adjugate_split(px, py, pz, ux, uy, uz):
+def adjugate_split(px: Real, py: Real, pz: Real, ux: Real, uy: Real, uz: Real) -> tuple[Real, Real, Real, Real, Real, Real, Real]:
     """(c2, b0, b1, b2, m01, m02, m12) of adj M = C C^T = (c2/3) I + B', C the cofactor matrix of J^-1
     (its entries the 2x2 minors); c2 = ||C||_F^2 is the second coefficient of det(x I - M).
     det(x I - adj M) = x^3 - c2 x^2 + c1 c3 x - c3^2: its largest root is sigma1 sigma2.
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+        ux: row scale ux = 1/(px - rho_x)
+        uy: row scale uy
+        uz: row scale uz
+
+    Returns:
+        (c2, b0, b1, b2, m01, m02, m12): the trace of adj M and the entries of its deviator
     """
+
+    # Total ops: 131
+
     # Intermediate terms (30)
     _x0 = py*uy
     _x1 = px*ux
@@ -108,13 +216,27 @@ def adjugate_split(px, py, pz, ux, uy, uz):
     )
 
 
-def deviator_invariants(b0, b1, b2, m01, m02, m12):
+def deviator_invariants(b0: Real, b1: Real, b2: Real, m01: Real, m02: Real, m12: Real) -> tuple[Real, Real, Real]:
     """(T2, T3, W2) = (tr B^2, tr B^3, |W|_F^2) of a traceless symmetric B, W = T2 B^2 - T3 B - (T2^2/3) I.
 
     W2 = T2^4/6 - T2 T3^2 = T2 (T2^3/2 - 3 T3^2)/3, the discriminant times T2/3, as a sum of squares:
     it stays accurate where the matrix has a (near-)double eigenvalue.
+
+    Args:
+        b0: diagonal entry 0 of the traceless B
+        b1: diagonal entry 1
+        b2: diagonal entry 2
+        m01: entry (0, 1)
+        m02: entry (0, 2)
+        m12: entry (1, 2)
+
+    Returns:
+        (T2, T3, W2)
     """
-    # Intermediate terms (17)
+
+    # Total ops: 90
+
+    # Intermediate terms (23)
     _x0 = b0**2
     _x1 = b1**2
     _x2 = b2**2
@@ -132,23 +254,42 @@ def deviator_invariants(b0, b1, b2, m01, m02, m12):
     _x14 = _x6**2
     _x15 = 3*_x6
     _x16 = 3*_x13
+    _x17 = -_x10*_x6 + _x13*m01
+    _x18 = -_x11*_x6 + _x13*m02
+    _x19 = -_x12*_x6 + _x13*m12
+    _x20 = _x14 - _x15*_x7 + _x16*b0
+    _x21 = _x14 - _x15*_x8 + _x16*b1
+    _x22 = _x14 - _x15*_x9 + _x16*b2
 
     # Output terms
     return (
         _x6,
         _x13,
-        2*(-_x10*_x6 + _x13*m01)**2 + 2*(-_x11*_x6 + _x13*m02)**2 + 2*(-_x12*_x6 + _x13*m12)**2 + (1/9)*(_x14 - _x15*_x7 + _x16*b0)**2 + (1/9)*(_x14 - _x15*_x8 + _x16*b1)**2 + (1/9)*(_x14 - _x15*_x9 + _x16*b2)**2,
+        2*_x17**2 + 2*_x18**2 + 2*_x19**2 + (1/9)*_x20**2 + (1/9)*_x21**2 + (1/9)*_x22**2,
     )
 
 
-def largest_roots(c1, T2, T3, W2, c3):
+def largest_roots(c1: Real, T2: Real, T3: Real, W2: Real, c3: Real) -> tuple[Real, Real]:
     """(sigma1, sigma2): the two largest roots of x^3 - c1 x^2 + c2 x - c3 (a symmetric matrix's
     characteristic polynomial) from c1, its deviator's (T2, T3, W2) and c3.
 
     sigma1 = c1/3 + t cos(theta), t = sqrt(2 T2/3), 3 theta = atan2(sqrt(W2), sqrt(T2) T3) (trigonometric
     solution of the depressed cubic); sigma2 = (g + sqrt(g^2 + 4 c3/sigma1))/2 from the gap
     g = sigma2 - sigma3 = sqrt(3) t sin(theta): relative rounding error about eps sigma1/sigma2.
+
+    Args:
+        c1: trace of the matrix
+        T2: tr B^2 of its deviator
+        T3: tr B^3
+        W2: |W|_F^2
+        c3: its determinant
+
+    Returns:
+        (sigma1, sigma2), the two largest roots
     """
+
+    # Total ops: 30
+
     # Intermediate terms (4)
     _x0 = numpy.sqrt(T2)
     _x1 = numpy.sin((1/3)*numpy.arctan2(numpy.sqrt(W2), T3*_x0))
@@ -162,11 +303,22 @@ def largest_roots(c1, T2, T3, W2, c3):
     )
 
 
-def transmission_factors_from_roots(sigma1, sigma2, c3):
+def transmission_factors_from_roots(sigma1: Real, sigma2: Real, c3: Real) -> tuple[Real, Real, Real]:
     """(lambda_min, lambda_mid, lambda_max), ascending: sigma^(-1/2) for the roots sigma1 >= sigma2 >= sigma3
     of det(x I - J^-1 J^-T), with sigma3 = c3/(sigma1 sigma2) (Section 4.3). lambda_max is infinite on
     the parallel singularity (c3 = 0).
+
+    Args:
+        sigma1: the largest root of det(x I - J^-1 J^-T)
+        sigma2: the second
+        c3: (det J^-1)^2
+
+    Returns:
+        (lambda_min, lambda_mid, lambda_max), the factors ascending
     """
+
+    # Total ops: 10
+
     # Intermediate terms (0)
 
     # Output terms
@@ -175,3 +327,361 @@ def transmission_factors_from_roots(sigma1, sigma2, c3):
         1/numpy.sqrt(sigma2),
         numpy.sqrt(sigma1*sigma2/c3),
     )
+
+
+def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+    """Velocity transmission factors at the pose (p, rho), ascending: the singular values of J (Section 4.3), checked.
+
+    Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_transmission_factors.
+
+    Args:
+        px: tool point (px, py, pz) (p[0])
+        py: tool point (px, py, pz) (p[1])
+        pz: tool point (px, py, pz) (p[2])
+        rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
+        ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
+        rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+
+    Returns:
+        (lambda_min, lambda_mid, lambda_max, status): the factors, ascending.
+        status (int8 array): 0 where the point passed every check, else the code of the first it failed (1 invalid input; 3 serial singularity; 4 parallel singularity);
+        the outputs are meaningful only where status is 0.
+    """
+
+    # Total ops: 517
+
+    with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
+        _status = numpy.zeros(numpy.broadcast(px, py, pz, rx, ry, rz).shape, dtype=numpy.int8)
+        px = numpy.array(numpy.broadcast_to(px, _status.shape), dtype=float)
+        py = numpy.array(numpy.broadcast_to(py, _status.shape), dtype=float)
+        pz = numpy.array(numpy.broadcast_to(pz, _status.shape), dtype=float)
+        rx = numpy.array(numpy.broadcast_to(rx, _status.shape), dtype=float)
+        ry = numpy.array(numpy.broadcast_to(ry, _status.shape), dtype=float)
+        rz = numpy.array(numpy.broadcast_to(rz, _status.shape), dtype=float)
+        # the size of the pose: the magnitudes of its coordinates summed
+        size = abs(px) + abs(py) + abs(pz) + abs(rx) + abs(ry) + abs(rz)
+        # p and rho finite
+        _failed = numpy.logical_not((size <= LARGEST_DOUBLE))
+        if _failed.any():
+            _status[_failed & (_status == 0)] = INVALID_INPUT
+        # a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)
+        _i = numpy.flatnonzero(((size > SCALE_RANGE) | (SCALE_RANGE*size < 1)))
+        if _i.size:
+            _px_i = px[_i]
+            _py_i = py[_i]
+            _pz_i = pz[_i]
+            _rx_i = rx[_i]
+            _ry_i = ry[_i]
+            _rz_i = rz[_i]
+            _size_i = size[_i]
+            _rescale_i = numpy.ldexp(1.0, -numpy.frexp(_size_i)[1])
+            _px_i = _px_i*_rescale_i
+            _py_i = _py_i*_rescale_i
+            _pz_i = _pz_i*_rescale_i
+            _rx_i = _rescale_i*_rx_i
+            _ry_i = _rescale_i*_ry_i
+            _rz_i = _rescale_i*_rz_i
+            px[_i] = _px_i
+            py[_i] = _py_i
+            pz[_i] = _pz_i
+            rx[_i] = _rx_i
+            ry[_i] = _ry_i
+            rz[_i] = _rz_i
+        del size
+        # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
+        dx = px - rx
+        dy = py - ry
+        dz = pz - rz
+        dyz = dy*dz
+        inv = 1/(dx*dyz)
+        _t3_3_0 = dx*inv
+        ux = dyz*inv
+        del dyz
+        uy = _t3_3_0*dz
+        del dz
+        uz = _t3_3_0*dy
+        del _t3_3_0, dy
+        # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
+        qx = px**2
+        qy = py**2
+        qz = pz**2
+        tan2x = ux**2*(qy + qz)
+        tan2y = uy**2*(qx + qz)
+        tan2z = uz**2*(qx + qy)
+        # eq. (3): cos^2 = 1/(1 + tan^2) of every bar's angle to its axis > tolerance
+        _failed = numpy.logical_not((SINGULAR_TOLERANCE*(tan2x + 1) < 1) & (SINGULAR_TOLERANCE*(tan2y + 1) < 1) & (SINGULAR_TOLERANCE*(tan2z + 1) < 1))
+        if _failed.any():
+            _status[_failed & (_status == 0)] = SERIAL_SINGULARITY
+        # eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes
+        _t6_0_0 = dx*ry*rz
+        del dx
+        _t6_0_1 = py*rz
+        _t6_0_2 = pz*ry
+        num = _t6_0_0 + rx*(_t6_0_1 + _t6_0_2)
+        num_scale = (abs(_t6_0_1) + abs(_t6_0_2))*abs(rx) + abs(_t6_0_0)
+        del _t6_0_0, _t6_0_1, _t6_0_2
+        # where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps
+        _i = numpy.flatnonzero((abs(num) < CANCELLATION_LIMIT*num_scale))
+        if _i.size:
+            _num_i = num[_i]
+            _num_scale_i = num_scale[_i]
+            _px_i = px[_i]
+            _py_i = py[_i]
+            _pz_i = pz[_i]
+            _rx_i = rx[_i]
+            _ry_i = ry[_i]
+            _rz_i = rz[_i]
+            # eq. (6): the numerator from the exact inputs (compensated)
+            _dd_num_0 = _two_product(_ry_i, _rz_i)
+            _dd_num_1 = _dd_mul_d(_dd_num_0, _px_i)
+            _dd_num_2 = _dd_mul_d(_dd_num_0, _rx_i)
+            _dd_num_3 = _dd_scale(_dd_num_2, -1)
+            _dd_num_4 = _two_product(_py_i, _rx_i)
+            _dd_num_5 = _dd_mul_d(_dd_num_4, _rz_i)
+            _dd_num_6 = _two_product(_pz_i, _rx_i)
+            _dd_num_7 = _dd_mul_d(_dd_num_6, _ry_i)
+            _dd_num_8 = _dd_add(_dd_num_1, _dd_num_3)
+            _dd_num_9 = _dd_add(_dd_num_8, _dd_num_5)
+            _dd_num_10 = _dd_add(_dd_num_9, _dd_num_7)
+            _num_i = _dd_num_10[0] + _dd_num_10[1]
+            num[_i] = _num_i
+        del num_scale
+        # eq. (6): det J^-1
+        det = inv*num
+        del inv, num
+        # eq. (6): |det J^-1| > tolerance
+        _failed = numpy.logical_not((abs(det) > SINGULAR_TOLERANCE))
+        if _failed.any():
+            _status[_failed & (_status == 0)] = PARALLEL_SINGULARITY
+        del _failed
+        # M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest
+        tan2_sum = tan2x + tan2y + tan2z
+        # the deviator B: M = (trace/3) I + B
+        mean = (1/3)*tan2_sum
+        del tan2_sum
+        b0 = -mean + tan2x
+        del tan2x
+        b1 = -mean + tan2y
+        del tan2y
+        b2 = -mean + tan2z
+        del tan2z
+        m01 = px*uy + ux*(py + qz*uy)
+        del qz
+        m02 = px*uz + ux*(pz + qy*uz)
+        del qy
+        m12 = py*uz + uy*(pz + qx*uz)
+        del qx
+        # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
+        _t12_0_0 = m01**2
+        _t12_0_1 = m02**2
+        _t12_0_2 = m12**2
+        e00 = _t12_0_0 + _t12_0_1 + b0**2
+        e11 = _t12_0_0 + _t12_0_2 + b1**2
+        del _t12_0_0
+        e22 = _t12_0_1 + _t12_0_2 + b2**2
+        del _t12_0_1, _t12_0_2
+        e01 = -b2*m01 + m02*m12
+        e02 = -b1*m02 + m01*m12
+        e12 = -b0*m12 + m01*m02
+        T2 = e00 + e11 + e22
+        T3 = b0*e00 + b1*e11 + b2*e22 + 2*e01*m01 + 2*e02*m02 + 2*e12*m12
+        h = (1/3)*T2**2
+        w00 = T2*e00 - T3*b0 - h
+        del b0, e00
+        w11 = T2*e11 - T3*b1 - h
+        del b1, e11
+        w22 = T2*e22 - T3*b2 - h
+        del b2, e22, h
+        w01 = T2*e01 - T3*m01
+        del e01, m01
+        w02 = T2*e02 - T3*m02
+        del e02, m02
+        w12 = T2*e12 - T3*m12
+        del e12, m12
+        W2 = w00**2 + 2*w01**2 + 2*w02**2 + w11**2 + 2*w12**2 + w22**2
+        del w00, w01, w02, w11, w12, w22
+        # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
+        rt = numpy.sqrt(T2)
+        q = 1/numpy.maximum(TINY, T2**2)
+        _t13_1_0 = numpy.sqrt(6)*q
+        del q
+        x = T3*_t13_1_0*rt
+        y = numpy.sqrt(W2)*_t13_1_0
+        del _t13_1_0
+        # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
+        tri_x0 = abs(x)
+        tri_t = 2*tri_x0 - 1
+        tri_c0 = tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(-tri_t*(tri_t*(9.877998681240881e-08*tri_t - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
+        del tri_t
+        tri_r = 1/(4*tri_c0**2 - 1)
+        tri_c1 = tri_c0 - 1/3*tri_r*(tri_c0*(4*tri_c0**2 - 3) - tri_x0)
+        del tri_x0
+        tri_s0 = tri_r*y*(8*tri_c0*tri_r*(tri_c0 - tri_c1) + 1)
+        del tri_c0, tri_r, y
+        tri_neg = 1.0*(x < 0)
+        del x
+        _t14_6_0 = numpy.sqrt(3)
+        cos_theta = (1/2)*_t14_6_0*tri_neg*tri_s0 - 1/2*tri_c1*(tri_neg - 2)
+        sin_theta = (1/2)*_t14_6_0*tri_c1*tri_neg - 1/2*tri_s0*(3*tri_neg - 2)
+        del _t14_6_0, tri_c1, tri_neg, tri_s0
+        # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
+        t = (1/3)*numpy.sqrt(6)*rt
+        del rt
+        largest = cos_theta*t + mean
+        del cos_theta, mean
+        # c2 = ||C||_F^2, C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): the squared 2x2 minors summed (no cancellation)
+        _t16_0_0 = py*rz
+        _t16_0_1 = pz*ry
+        _t16_0_2 = px*rz
+        _t16_0_3 = px*ry
+        _t16_0_4 = pz*rx
+        _t16_0_5 = py*rx
+        x00 = -_t16_0_0 - _t16_0_1 + ry*rz
+        x01 = _t16_0_2
+        x02 = _t16_0_3
+        x10 = _t16_0_0
+        del _t16_0_0
+        x11 = -_t16_0_2 - _t16_0_4 + rx*rz
+        del _t16_0_2
+        x12 = _t16_0_5
+        x20 = _t16_0_1
+        del _t16_0_1
+        x21 = _t16_0_4
+        del _t16_0_4
+        x22 = -_t16_0_3 - _t16_0_5 + rx*ry
+        del _t16_0_3, _t16_0_5
+        v0 = uy*uz
+        v1 = ux*uz
+        del uz
+        v2 = ux*uy
+        del ux, uy
+        n0 = x00**2 + x01**2 + x02**2
+        n1 = x10**2 + x11**2 + x12**2
+        n2 = x20**2 + x21**2 + x22**2
+        c2 = n0*v0**2 + n1*v1**2 + n2*v2**2
+        # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1
+        sigma1 = largest + 1
+        del largest
+        c3 = det**2
+        p23 = c3/sigma1
+        del c3
+        gap = numpy.sqrt(3)*sin_theta*t
+        del sin_theta, t
+        sigma2_gap = (1/2)*(gap + numpy.sqrt(gap**2 + 4*p23))
+        del gap
+        s23 = (c2 - p23)/sigma1
+        disc23 = numpy.maximum(0, -4*p23 + s23**2)
+        del p23
+        root23 = numpy.sqrt(disc23)
+        del disc23
+        sigma2_quad = (1/2)*(root23 + s23)
+        sigma2 = (sigma2_quad*(16*s23*sigma2_gap < 2*root23*sigma1) + sigma2_gap*(1.0 - (16*s23*sigma2_gap < 2*root23*sigma1)))
+        del sigma2_quad
+        # where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
+        _i = numpy.flatnonzero((sigma1 > REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*REPAIR_RATIO*root23))
+        if _i.size:
+            _c2_i = c2[_i]
+            _n0_i = n0[_i]
+            _n1_i = n1[_i]
+            _n2_i = n2[_i]
+            _root23_i = root23[_i]
+            _s23_i = s23[_i]
+            _sigma1_i = sigma1[_i]
+            _sigma2_gap_i = sigma2_gap[_i]
+            _v0_i = v0[_i]
+            _v1_i = v1[_i]
+            _v2_i = v2[_i]
+            _x00_i = x00[_i]
+            _x01_i = x01[_i]
+            _x02_i = x02[_i]
+            _x10_i = x10[_i]
+            _x11_i = x11[_i]
+            _x12_i = x12[_i]
+            _x20_i = x20[_i]
+            _x21_i = x21[_i]
+            _x22_i = x22[_i]
+            # adj M = C C^T, its rows' dot products
+            _g01_i = _x00_i*_x10_i + _x01_i*_x11_i + _x02_i*_x12_i
+            _g02_i = _x00_i*_x20_i + _x01_i*_x21_i + _x02_i*_x22_i
+            _g12_i = _x10_i*_x20_i + _x11_i*_x21_i + _x12_i*_x22_i
+            _adj00_i = _n0_i*_v0_i**2
+            _adj11_i = _n1_i*_v1_i**2
+            _adj22_i = _n2_i*_v2_i**2
+            _adj01_i = _g01_i*_v0_i*_v1_i
+            _adj02_i = _g02_i*_v0_i*_v2_i
+            _adj12_i = _g12_i*_v1_i*_v2_i
+            # the deviator B: M = (trace/3) I + B
+            _adj_mean_i = (1/3)*_c2_i
+            _r18_1_1_0 = -_adj_mean_i
+            _adj_b0_i = _adj00_i + _r18_1_1_0
+            _adj_b1_i = _adj11_i + _r18_1_1_0
+            _adj_b2_i = _adj22_i + _r18_1_1_0
+            _adj_m01_i = _adj01_i
+            _adj_m02_i = _adj02_i
+            _adj_m12_i = _adj12_i
+            # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
+            _r18_2_0_0 = _adj_m01_i**2
+            _r18_2_0_1 = _adj_m02_i**2
+            _r18_2_0_2 = _adj_m12_i**2
+            _adj_e00_i = _adj_b0_i**2 + _r18_2_0_0 + _r18_2_0_1
+            _adj_e11_i = _adj_b1_i**2 + _r18_2_0_0 + _r18_2_0_2
+            _adj_e22_i = _adj_b2_i**2 + _r18_2_0_1 + _r18_2_0_2
+            _adj_e01_i = -_adj_b2_i*_adj_m01_i + _adj_m02_i*_adj_m12_i
+            _adj_e02_i = -_adj_b1_i*_adj_m02_i + _adj_m01_i*_adj_m12_i
+            _adj_e12_i = -_adj_b0_i*_adj_m12_i + _adj_m01_i*_adj_m02_i
+            _adj_T2_i = _adj_e00_i + _adj_e11_i + _adj_e22_i
+            _adj_T3_i = _adj_b0_i*_adj_e00_i + _adj_b1_i*_adj_e11_i + _adj_b2_i*_adj_e22_i + 2*_adj_e01_i*_adj_m01_i + 2*_adj_e02_i*_adj_m02_i + 2*_adj_e12_i*_adj_m12_i
+            _adj_h_i = (1/3)*_adj_T2_i**2
+            _adj_w00_i = _adj_T2_i*_adj_e00_i - _adj_T3_i*_adj_b0_i - _adj_h_i
+            _adj_w11_i = _adj_T2_i*_adj_e11_i - _adj_T3_i*_adj_b1_i - _adj_h_i
+            _adj_w22_i = _adj_T2_i*_adj_e22_i - _adj_T3_i*_adj_b2_i - _adj_h_i
+            _adj_w01_i = _adj_T2_i*_adj_e01_i - _adj_T3_i*_adj_m01_i
+            _adj_w02_i = _adj_T2_i*_adj_e02_i - _adj_T3_i*_adj_m02_i
+            _adj_w12_i = _adj_T2_i*_adj_e12_i - _adj_T3_i*_adj_m12_i
+            _adj_W2_i = _adj_w00_i**2 + 2*_adj_w01_i**2 + 2*_adj_w02_i**2 + _adj_w11_i**2 + 2*_adj_w12_i**2 + _adj_w22_i**2
+            # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
+            _adj_rt_i = numpy.sqrt(_adj_T2_i)
+            _adj_q_i = 1/numpy.maximum(TINY, _adj_T2_i**2)
+            _r18_3_1_0 = numpy.sqrt(6)*_adj_q_i
+            _adj_x_i = _adj_T3_i*_adj_rt_i*_r18_3_1_0
+            _adj_y_i = numpy.sqrt(_adj_W2_i)*_r18_3_1_0
+            # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
+            _adj_tri_x0_i = abs(_adj_x_i)
+            _adj_tri_t_i = 2*_adj_tri_x0_i - 1
+            _adj_tri_c0_i = _adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(-_adj_tri_t_i*(_adj_tri_t_i*(9.877998681240881e-08*_adj_tri_t_i - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
+            _adj_tri_r_i = 1/(4*_adj_tri_c0_i**2 - 1)
+            _adj_tri_c1_i = _adj_tri_c0_i - 1/3*_adj_tri_r_i*(_adj_tri_c0_i*(4*_adj_tri_c0_i**2 - 3) - _adj_tri_x0_i)
+            _adj_tri_s0_i = _adj_tri_r_i*_adj_y_i*(8*_adj_tri_c0_i*_adj_tri_r_i*(_adj_tri_c0_i - _adj_tri_c1_i) + 1)
+            _adj_tri_neg_i = 1.0*(_adj_x_i < 0)
+            _adj_cos_theta_i = (1/2)*(-_adj_tri_c1_i*(_adj_tri_neg_i - 2) + numpy.sqrt(3)*_adj_tri_neg_i*_adj_tri_s0_i)
+            # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
+            _adj_t_i = (1/3)*numpy.sqrt(6)*_adj_rt_i
+            _adj_largest_i = _adj_cos_theta_i*_adj_t_i + _adj_mean_i
+            # sigma2 = (sigma1 sigma2)/sigma1, sigma1 sigma2 the largest root of adj M
+            _product_i = _adj_largest_i
+            _sigma2_i = _product_i/_sigma1_i
+            sigma2[_i] = _sigma2_i
+        del _i, c2, n0, n1, n2, root23, s23, sigma2_gap, v0, v1, v2, x00, x01, x02, x10, x11, x12, x20, x21, x22
+        # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)
+        r1 = numpy.sqrt(sigma1)
+        del sigma1
+        r2 = numpy.sqrt(sigma2)
+        del sigma2
+        k12 = 1/(r1*r2)
+        l0 = k12*r2
+        l1 = k12*r1
+        del k12
+        l2 = r1*r2/abs(det)
+        del det, r1, r2
+        lo = numpy.minimum(l0, l1)
+        hi = numpy.maximum(l0, l1)
+        del l0, l1
+        mid0 = numpy.minimum(hi, l2)
+
+        # Output terms
+        return (
+            numpy.broadcast_to(numpy.minimum(lo, mid0), _status.shape),
+            numpy.broadcast_to(numpy.maximum(lo, mid0), _status.shape),
+            numpy.broadcast_to(numpy.maximum(hi, l2), _status.shape),
+            _status,
+        )
