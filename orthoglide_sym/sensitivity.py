@@ -21,11 +21,12 @@ from typing import Any
 
 import numpy as np
 
+from . import chunks
 from .design import StrategyDesign, design
-from .errors import InputError, OutsideWorkspaceError, SingularPoseError
-from .generated import jacobian as _gj
+from .errors import InputError, OutsideWorkspaceError
+from .generated import checks as _checks
 from .generated import kinematics as _gk
-from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
+from .kinematics import SMALLEST_JOINT, Array
 from .validate import real
 from .workspace import factors_from_pose
 
@@ -77,12 +78,15 @@ def _factors_at(commanded: Array, delta: Array) -> Array:
     rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
     if np.any((rho < SMALLEST_JOINT) | (rho > 2.0)):
         raise OutsideWorkspaceError("the offset takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
-    if np.any(_gk.direct_kinematics_margin(*rho.T, 1.0) <= SINGULAR_TOLERANCE):
-        raise OutsideWorkspaceError("the offset takes the joints of the cube onto or beyond the parallel singularity")
-    actual = np.stack(_gk.direct_kinematics(*rho.T, 1.0, -1), axis=-1)
+    actual, status = chunks.run(_gk.checked_direct_kinematics, rho, 1.0, -1, width=3)  # eq. (4) with the runtime's checks
+    chunks.raise_for(
+        status,
+        {
+            _checks.OUTSIDE_WORKSPACE: lambda i: "the offset takes the joints of the cube beyond the parallel singularity (outside R_L)",
+            _checks.PARALLEL_SINGULARITY: lambda i: "the offset takes the cube onto the parallel singularity",
+        },
+    )
     args = tuple(np.ascontiguousarray(a) for a in (*actual.T, *rho.T))
-    if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
-        raise SingularPoseError("the offset takes the cube onto the parallel singularity")
     return np.stack(factors_from_pose(*args), axis=-1)
 
 

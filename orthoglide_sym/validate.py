@@ -12,8 +12,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .errors import InputError
+from .generated import checks as _checks
 
-MAX_LENGTH = 1e150
+MAX_LENGTH: float = _checks.MAX_LENGTH
 """Largest accepted length (L, a cube edge): squares and products of lengths stay finite."""
 
 

@@ -38,20 +38,17 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from . import kinematics
-from .errors import SingularPoseError
+from . import chunks, jacobian, kinematics
+from .chunks import CHUNK
 from .generated import jacobian as _gj
 from .generated import kinematics as _gk
 from .generated import transmission as _gt
-from .kinematics import SINGULAR_TOLERANCE, Array
+from .kinematics import Array
 from .validate import callback, in_interval, integer, length, one_of, vectors
 
 __all__ = ["transmission_factors", "volume", "Volume", "METHODS", "DEFAULT_SAMPLES", "MIN_SAMPLES", "MAX_SAMPLES"]
 
 Mask = NDArray[np.bool_]
-
-CHUNK = 1 << 14
-"""Points per kernel call: small enough for the temporaries to stay in cache."""
 
 SCAN = 64
 """Scan nodes per ray."""
@@ -71,39 +68,21 @@ Progress = Callable[[int, int], None]
 """progress(done, total), called as the work advances."""
 
 
-REPAIR_RATIO = 1e3
-"""Where sigma1 > REPAIR_RATIO sigma2, sigma2 comes from the adjugate (see generated/transmission.py)."""
-
-
 def factors_from_pose(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array) -> tuple[Array, Array, Array]:
-    """(lambda_min, lambda_mid, lambda_max) by the generated kernels, for one chunk, unchecked.
-
-    sigma2 from the gap of the trigonometric solution has a relative rounding error of about
-    eps sigma1/sigma2; where sigma1 > REPAIR_RATIO sigma2 (next to the serial singularity, or
-    to P1 where all bars are parallel) it is recomputed as the largest root of adj M over sigma1.
-    """
-    ux, uy, uz = _gt.row_scales(px, py, pz, rx, ry, rz)
-    c3 = _gj.inverse_jacobian_det(px, py, pz, rx, ry, rz) ** 2
-    c1, *deviator = _gt.gram_split(px, py, pz, ux, uy, uz)
-    sigma1, sigma2 = _gt.largest_roots(c1, *_gt.deviator_invariants(*deviator), c3)
-    repair = np.flatnonzero(sigma1 > REPAIR_RATIO * sigma2)
-    if repair.size:
-        sub = (px[repair], py[repair], pz[repair], ux[repair], uy[repair], uz[repair])
-        c2, *adj_deviator = _gt.adjugate_split(*sub)
-        product, _ = _gt.largest_roots(c2, *_gt.deviator_invariants(*adj_deviator), c3[repair] ** 2)
-        sigma2[repair] = product / sigma1[repair]
-    low, mid, high = _gt.transmission_factors_from_roots(sigma1, sigma2, c3)
+    """(lambda_min, lambda_mid, lambda_max), ascending, by the generated kernel for one chunk of poses, unchecked
+    (infinite on the parallel singularity; the status the kernel also returns is dropped)."""
+    low, mid, high, _ = _gt.checked_transmission_factors(px, py, pz, rx, ry, rz)
     return np.asarray(low, dtype=float), np.asarray(mid, dtype=float), np.asarray(high, dtype=float)
 
 
 def transmission_factors(p: Any, L: float = 1.0) -> Array:
     """Velocity transmission factors (..., 3), ascending, at tool points p (..., 3): the singular values of J.
 
-    The same values as numpy.linalg.svd of J^-1 to about 1e-10 relative or better (tests),
-    computed in closed form by generated/transmission.py, `CHUNK` points
-    at a time (memory beyond the result is bounded). Branch s = (+1, +1, +1); raises
-    OutsideWorkspaceError / SingularPoseError like `kinematics.inverse_kinematics`, and
-    SingularPoseError on the parallel singularity det J^-1 = 0.
+    Within a few units in the last place of the exact singular values of the J^-1 of the given doubles
+    (tests; numpy.linalg.svd loses up to eps times the condition number), computed in closed form by
+    generated/transmission.py, `CHUNK` points at a time (memory beyond the result is bounded). Branch
+    s = (+1, +1, +1); raises OutsideWorkspaceError / SingularPoseError like `kinematics.inverse_kinematics`,
+    and SingularPoseError where |det J^-1| <= SINGULAR_TOLERANCE (the parallel singularity).
     """
     p = vectors("p", p)
     L = length("L", L)
@@ -111,11 +90,10 @@ def transmission_factors(p: Any, L: float = 1.0) -> Array:
     out = np.empty_like(flat)
     for start in range(0, len(flat), CHUNK):
         chunk = flat[start : start + CHUNK]
-        rho = kinematics.inverse_kinematics(chunk, L) / L  # the factors depend on p / L and rho / L only
-        chunk = chunk / L
-        if np.any(np.abs(_gj.inverse_jacobian_det(*chunk.T, *rho.T)) <= SINGULAR_TOLERANCE):
-            raise SingularPoseError("p is on the parallel singularity det J^-1 = 0: a transmission factor is infinite")
-        out[start : start + len(chunk)] = factors_at(chunk, rho)
+        rho = kinematics.inverse_kinematics(chunk, L)  # eq. (3); the factors depend on (p, rho) only
+        factors, status = chunks.run(_gt.checked_transmission_factors, np.concatenate([chunk, rho], axis=1), width=3)
+        chunks.raise_for(status, jacobian.messages(chunk, "a transmission factor is infinite"))
+        out[start : start + len(chunk)] = factors
     return np.asarray(out.reshape(p.shape), dtype=float)
 
 
@@ -133,7 +111,7 @@ def factors_at(points: Array, rho: Array | None = None) -> Array:
             joints = _gk.inverse_kinematics(*chunk.T, 1.0, 1, 1, 1) if rho is None else rho[start : start + CHUNK].T
             args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *joints))
             out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
-    return np.sort(out, axis=-1)  # where two factors coincide (the Q-axis) rounding may swap them
+    return out
 
 
 def _in_w0(points: Array) -> Mask:

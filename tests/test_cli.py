@@ -42,6 +42,14 @@ def test_ik_and_dk_invert_each_other(capsys):
     assert json.loads(out)["p"] == pytest.approx([0.1, -0.2, 0.3], abs=1e-12)
 
 
+def test_dk_answers_a_regular_pose_next_to_the_parallel_singularity(capsys):
+    """The refusal zone is |det J^-1| <= 1e-12 at the solution: this pose (det 2e-6) was refused by a test on the
+    discriminant of (4), quadratic in the distance."""
+    code, out, err = run(capsys, "dk", "1.9946431976703711", "0.13934432260150106", "0.08519173995343472", "--json")
+    assert code == 0 and err == ""
+    assert 1e-6 < abs(json.loads(out)["det_inverse_jacobian"]) < 1e-5
+
+
 @pytest.mark.parametrize(
     "argv, words",
     [
@@ -50,7 +58,7 @@ def test_ik_and_dk_invert_each_other(capsys):
         (["ik", "0.9", "0.9", "0"], "outside the cylinders"),
         (["ik", "0", "0.6", "0.8"], "serial singularity"),
         (["dk", "2", "2", "2"], "outside the region"),
-        (["dk", "1.224744871391589", "1.224744871391589", "1.224744871391589"], "parallel singularity"),
+        (["dk", "6", "24", "24", "--L", "17"], "parallel singularity"),  # exactly on the border of R_L
         (["dk", "1", "1", "__import__('os')"], "finite number"),
         (["nonsense"], "invalid choice"),
         ([], "required"),

@@ -12,7 +12,7 @@ from orthoglide_sym.generated import kinematics as gk
 from derivations import kinematics as dkin
 from derivations.model import L as L_
 from derivations.model import px, py, pz, rx, ry, rz
-from orthoglide_sym import kinematics
+from orthoglide_sym import kinematics, workspace
 from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
 
 from .strategies import branch_points, workspace_points
@@ -83,7 +83,7 @@ def test_vectorised_over_arrays_of_points():
         (lambda: kinematics.inverse_kinematics([0, 0, 0], L=-1), InputError, "L must be positive"),
         (lambda: kinematics.inverse_kinematics([0, 0], L=1), InputError, "shape"),
         (lambda: kinematics.direct_kinematics([2, 2, 2]), OutsideWorkspaceError, "outside the region R_L"),
-        (lambda: kinematics.direct_kinematics([np.sqrt(1.5)] * 3), SingularPoseError, "parallel singularity"),
+        (lambda: kinematics.direct_kinematics([6, 24, 24], L=17), SingularPoseError, "parallel singularity"),  # exactly on the border of R_L
         (lambda: kinematics.direct_kinematics([0, 1, 1]), InputError, "rho must be positive"),
         (lambda: kinematics.direct_kinematics([1, 1, 1], mode=0), InputError, "mode"),
     ],
@@ -106,3 +106,61 @@ def test_generated_kinematics_match_50_digit_references(point):
     rho = gk.inverse_kinematics(*point, L, 1, 1, 1)
     np.testing.assert_allclose(rho, [float(v) for v in rho_ref], rtol=1e-14)
     np.testing.assert_allclose(gk.direct_kinematics(*rho, L, -1), point, atol=1e-14)
+
+
+# Q-axis joint values rho = (k, k, k) with L = n (exact doubles): 3 n^2 - 2 k^2 = j makes the margin of eq. (4)
+# 4 j / k^2, as small as 1/k^2 (a Pell equation: (n, k) -> (5n + 4k, 6n + 5k) keeps j), so that |det J^-1| at
+# the exact solution of the doubles falls on either side of SINGULAR_TOLERANCE, or the doubles lie just outside R_L.
+PELL = [
+    (4381729054565, 5366500187406),  # j = 3
+    (13949249426656, 17084271695059),  # j = 46
+    (16722853955299, 20481229616783),  # j = 25
+    (21104583009864, 25847729804189),  # j = 46
+    (1003026435839, 1228451483164),  # j = -29: outside R_L by a margin of 1e-22
+    (1445670959040, 1770578092804),  # j = -32
+]
+
+
+def _exact_dk(n, k):
+    """(margin, |det J^-1|, p) of eq. (4) at rho = (k, k, k), L = n, at 60 digits (det and p None outside R_L)."""
+    with mpmath.workdps(60):
+        r, L = mpmath.mpf(k), mpmath.mpf(n)
+        margin = 4 * (3 * L**2 - 2 * r**2) / r**2
+        if margin < 0:
+            return margin, None, None
+        t = (-mpmath.sqrt(margin) - 1) * r**2 / 6  # (m root - 1)/(2T), T = 3/r^2, m = -1
+        p = r / 2 + t / r
+        return margin, abs(r**3 * (3 * p / r - 1) / (p - r) ** 3), p
+
+
+@pytest.mark.parametrize("scale", [1.0, 2.0**-43])  # L of 1e13, and L in [1/2, 1): the same doubles scaled exactly
+@pytest.mark.parametrize("n, k", PELL)
+def test_direct_kinematics_refuses_exactly_the_documented_zone(n, k, scale):
+    """SingularPoseError where |det J^-1| of the exact solution is <= SINGULAR_TOLERANCE, however close the doubles
+    are to the border of R_L; a result (the exact solution to rounding) where it is above; OutsideWorkspaceError outside."""
+    margin, det, p_exact = _exact_dk(n, k)
+    rho, L = np.full(3, k * scale), n * scale
+    if margin < 0:
+        with pytest.raises(OutsideWorkspaceError, match="outside the region R_L"):
+            kinematics.direct_kinematics(rho, L)
+    elif det <= kinematics.SINGULAR_TOLERANCE:
+        with pytest.raises(SingularPoseError, match="parallel singularity"):
+            kinematics.direct_kinematics(rho, L)
+    else:
+        np.testing.assert_allclose(kinematics.direct_kinematics(rho, L), [float(p_exact) * scale] * 3, rtol=1e-15)
+
+
+def test_the_pell_poses_lie_on_both_sides_of_the_tolerance():
+    """The cases above test both sides: refused within 20% of SINGULAR_TOLERANCE, answered within 40% above it."""
+    dets = [float(_exact_dk(n, k)[1]) for n, k in PELL if _exact_dk(n, k)[1] is not None]
+    tol = kinematics.SINGULAR_TOLERANCE
+    assert any(0.8 * tol < d <= tol for d in dets) and any(tol < d < 1.4 * tol for d in dets)
+
+
+def test_direct_kinematics_answers_a_regular_pose_next_to_the_border():
+    """Found by a hostile run: rounding of the discriminant of (4) refused this pose (|det J^-1| = 2e-6 at its
+    solution, which transmission_factors accepts); the compensated discriminant answers it, to 1e-15 of the exact p."""
+    rho = np.array([1.9946431976703711, 0.13934432260150106, 0.08519173995343472])
+    p = kinematics.direct_kinematics(rho)
+    assert np.all(np.isfinite(workspace.transmission_factors(p)))
+    np.testing.assert_allclose(kinematics.inverse_kinematics(p), rho, rtol=1e-13)

@@ -99,6 +99,31 @@ def direct(rho, L, m=-1):
         return [x / 2 + t / x for x in r], sum(terms), sum(abs(x) for x in terms)
 
 
+def direct_det(rho, L, m=-1):
+    """(margin, |det J^-1|) at the exact solution of eq. (4) for the doubles rho, L, at 50 digits (det 0 outside R_L)."""
+    with mpmath.workdps(DPS):
+        p, margin, _ = direct(rho, L, m)
+        r = [mpmath.mpf(float(x)) for x in rho]
+        numerator = r[0] * r[1] * r[2] * (sum(x / y for x, y in zip(p, r)) - 1)  # eq. (6)
+        return margin, abs(numerator / mpmath.fprod(x - y for x, y in zip(p, r))) if margin >= 0 else mpmath.mpf(0)
+
+
+def documented_dk(margin, det, scale):
+    """Outcomes documented for eq. (4) at joint values whose exact margin and |det J^-1| these are: OutsideWorkspaceError
+    outside R_L, SingularPoseError where |det J^-1| <= TOL, else a result; a band of C eps relative around TOL, and of
+    1e-28 of the margin's terms around the border (the compensated evaluation's own error), allows either neighbour."""
+    near = lambda a, b, band: abs(a - b) <= band
+    outcomes = set()
+    if margin < 0 or near(margin, 0, 1e-28 * scale):
+        outcomes.add(OutsideWorkspaceError)
+    if margin >= 0 or near(margin, 0, 1e-28 * scale):
+        if det <= TOL or near(det, TOL, C * EPS * TOL):
+            outcomes.add(SingularPoseError)
+        if det > TOL or near(det, TOL, C * EPS * TOL):
+            outcomes.add(None)
+    return outcomes
+
+
 def joint_sigma(rho):
     """Singular values of J^-1 (descending) at unit joint values rho, assembly mode m = -1."""
     with mpmath.workdps(DPS):
@@ -262,20 +287,23 @@ def test_smallest_factor_vanishes_at_the_cylinders(sample):
 
 @given(directions, lengths, distances, sides, sides)
 def test_direct_kinematics_near_the_border_of_r_l(v, L, t, side, mode):
-    """Eq. (4) at rho = (1 + side t) rho_s, rho_s on the border of R_L: p satisfies eq. (1) to rounding,
-    lies on the side m = sgn(px/rx + py/ry + pz/rz - 1) asked for, and IK returns rho to rounding
-    (although p itself is only accurate to eps/sqrt(margin)); errors only within TOL of the border, or
+    """Eq. (4) at rho = (1 + side t) rho_s, rho_s on the border of R_L: the documented outcome of the exact solution
+    of the given doubles (SingularPoseError only where its |det J^-1| <= TOL, a quantity linear in the distance to the
+    border); p equals that solution to C eps L (the discriminant is evaluated compensated), satisfies eq. (1) to
+    rounding, lies on the side m = sgn(px/rx + py/ry + pz/rz - 1) asked for, and IK returns rho to rounding;
     InputError beyond rho = 2L."""
     with mpmath.workdps(DPS):
         rho = np.array([float(x * (1 + side * t)) for x in border(v, L)])
-    _, margin, scale = direct(rho, L)
+    exact, _, scale = direct(rho, L, mode)
+    margin, det = direct_det(rho, L, mode)
     p, error = outcome(lambda: kinematics.direct_kinematics(rho, L, mode))
     if np.any(rho > 2 * L):  # beyond the joint limit (2), rho_s being close to it
         assert error is InputError
         return
-    assert error in allowed(margin, C * EPS * scale), (rho, L, float(margin))
+    assert error in documented_dk(margin, det, scale), (rho, L, float(margin), float(det))
     if p is not None:
         assert np.all(np.isfinite(p))
+        np.testing.assert_allclose(p, [float(x) for x in exact], rtol=0, atol=C * EPS * L)
         assert residual(p, rho, L) <= C * EPS
         assert np.sign(np.sum(p / rho) - 1) == mode
         back = kinematics.inverse_kinematics(p, L, tuple(int(s) for s in np.sign(rho - p)))
