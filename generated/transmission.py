@@ -613,9 +613,9 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             # the deviator B: M = (trace/3) I + B
             _adj_mean_i = (1/3)*_c2_i
             _r18_1_1_0 = -_adj_mean_i
-            _adj_b0_i = _adj00_i + _r18_1_1_0
-            _adj_b1_i = _adj11_i + _r18_1_1_0
-            _adj_b2_i = _adj22_i + _r18_1_1_0
+            _adj_b0_i = _r18_1_1_0 + _adj00_i
+            _adj_b1_i = _r18_1_1_0 + _adj11_i
+            _adj_b2_i = _r18_1_1_0 + _adj22_i
             _adj_m01_i = _adj01_i
             _adj_m02_i = _adj02_i
             _adj_m12_i = _adj12_i
@@ -623,9 +623,9 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _r18_2_0_0 = _adj_m01_i**2
             _r18_2_0_1 = _adj_m02_i**2
             _r18_2_0_2 = _adj_m12_i**2
-            _adj_e00_i = _adj_b0_i**2 + _r18_2_0_0 + _r18_2_0_1
-            _adj_e11_i = _adj_b1_i**2 + _r18_2_0_0 + _r18_2_0_2
-            _adj_e22_i = _adj_b2_i**2 + _r18_2_0_1 + _r18_2_0_2
+            _adj_e00_i = _r18_2_0_0 + _r18_2_0_1 + _adj_b0_i**2
+            _adj_e11_i = _r18_2_0_0 + _r18_2_0_2 + _adj_b1_i**2
+            _adj_e22_i = _r18_2_0_1 + _r18_2_0_2 + _adj_b2_i**2
             _adj_e01_i = -_adj_b2_i*_adj_m01_i + _adj_m02_i*_adj_m12_i
             _adj_e02_i = -_adj_b1_i*_adj_m02_i + _adj_m01_i*_adj_m12_i
             _adj_e12_i = -_adj_b0_i*_adj_m12_i + _adj_m01_i*_adj_m02_i
@@ -643,8 +643,8 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _adj_rt_i = numpy.sqrt(_adj_T2_i)
             _adj_q_i = 1/numpy.maximum(TINY, _adj_T2_i**2)
             _r18_3_1_0 = numpy.sqrt(6)*_adj_q_i
-            _adj_x_i = _adj_T3_i*_adj_rt_i*_r18_3_1_0
-            _adj_y_i = numpy.sqrt(_adj_W2_i)*_r18_3_1_0
+            _adj_x_i = _r18_3_1_0*_adj_T3_i*_adj_rt_i
+            _adj_y_i = _r18_3_1_0*numpy.sqrt(_adj_W2_i)
             # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
             _adj_tri_x0_i = abs(_adj_x_i)
             _adj_tri_t_i = 2*_adj_tri_x0_i - 1

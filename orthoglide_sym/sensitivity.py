@@ -78,7 +78,7 @@ def _factors_at(commanded: Array, delta: Array) -> Array:
     rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
     if np.any((rho < SMALLEST_JOINT) | (rho > 2.0)):
         raise OutsideWorkspaceError("the offset takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
-    actual, status = chunks.run(_gk.checked_direct_kinematics, rho, 1.0, -1, width=3)  # eq. (4) with the runtime's checks
+    actual, status = chunks.run(_gk.checked_direct_kinematics, np.asarray(rho, dtype=np.float64), 1.0, -1, width=3)  # eq. (4) with the runtime's checks
     chunks.raise_for(
         status,
         {

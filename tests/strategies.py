@@ -44,3 +44,16 @@ def branch_points(draw, margin: float = 1e-3):
     assume(np.all(radicand > margin * L**2))
     s = tuple(draw(st.sampled_from((1, -1))) for _ in range(3))
     return p, s, L
+
+
+# Q-axis joint values rho = (k, k, k) with L = n (exact doubles): 3 n^2 - 2 k^2 = j makes the margin of eq. (4)
+# 4 j / k^2, as small as 1/k^2 (a Pell equation: (n, k) -> (5n + 4k, 6n + 5k) keeps j), so that |det J^-1| at
+# the exact solution of the doubles falls on either side of SINGULAR_TOLERANCE, or the doubles lie just outside R_L.
+PELL = [
+    (4381729054565, 5366500187406),  # j = 3
+    (13949249426656, 17084271695059),  # j = 46
+    (16722853955299, 20481229616783),  # j = 25
+    (21104583009864, 25847729804189),  # j = 46
+    (1003026435839, 1228451483164),  # j = -29: outside R_L by a margin of 1e-22
+    (1445670959040, 1770578092804),  # j = -32
+]

@@ -1,8 +1,10 @@
 """The command line: outputs, JSON, and one-line errors with exit status 2."""
 
 import json
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -73,3 +75,28 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, words):
 def test_python_dash_m_runs_the_command():
     run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "dk", "1", "1", "1"], capture_output=True, text=True)
     assert run.returncode == 0 and "p = (0, 0, 0)" in run.stdout
+
+
+def test_codegen_writes_the_c_target_that_compiles(capsys, tmp_path):
+    """`orthoglide codegen --target c --out DIR`: the header, the source and the example, byte for byte generated/c/;
+    with a C compiler, they build warning-free and the example runs."""
+    code, out, err = run(capsys, "codegen", "--target", "c", "--out", str(tmp_path / "c"))
+    assert code == 0 and err == ""
+    names = sorted(Path(line).name for line in out.splitlines())
+    assert names == ["example.c", "orthoglide.c", "orthoglide.h"]
+    generated = Path(__file__).resolve().parent.parent / "generated" / "c"
+    assert all((tmp_path / "c" / n).read_bytes() == (generated / n).read_bytes() for n in names)
+    compiler = shutil.which("cc")
+    if compiler is None:
+        pytest.skip("no C compiler (cc) on PATH: the written files are not built")
+    flags = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2"]
+    build = subprocess.run([compiler, *flags, "example.c", "orthoglide.c", "-lm", "-o", "example"], cwd=tmp_path / "c", capture_output=True, text=True)
+    assert build.returncode == 0 and build.stderr == ""
+    assert subprocess.run([str(tmp_path / "c" / "example")], capture_output=True, text=True, check=True).stdout.count("\n") == 1001
+
+
+def test_codegen_refuses_a_folder_in_place_of_a_file_before_writing_any(capsys, tmp_path):
+    (tmp_path / "orthoglide.h").mkdir()
+    code, out, err = run(capsys, "codegen", "--target", "c", "--out", str(tmp_path))
+    assert code == 2 and out == "" and err.count("\n") == 1 and "--out" in err and "not a regular file" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["orthoglide.h"]

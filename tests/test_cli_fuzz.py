@@ -50,9 +50,10 @@ VALID = {
     "sensitivity": (["sensitivity", "--json"], [("--offset", "1"), ("--joints", "xz"), ("--cube", "200"), ("--mu", "0.5")]),
     "report": (["report", "--no-figures"], [("--out", "out")]),
     "figures": (["figures", "--draft"], [("--out", "out"), ("--only", "fig5")]),
+    "codegen": (["codegen"], [("--target", "c"), ("--out", "out")]),
 }
 FAST = ["ik", "dk", "qaxis --manipulability", "qaxis --condition", "qaxis --mu-min", "qaxis --transmission", "indices",
-        "constants", "workspace volume", "certify"]
+        "constants", "workspace volume", "certify", "codegen"]
 SLOW = ["design --mu", "design --mu-min", "design --manipulability", "design --condition", "sensitivity",
         "certify --record", "report", "figures"]
 
@@ -123,6 +124,7 @@ def sandbox():
         Path("blocked", "report.md").mkdir(parents=True)
         Path("blocked", "fig5.png").mkdir()
         Path("blocked", "certificate.json").mkdir()
+        Path("blocked", "orthoglide.h").mkdir()
         yield Path(tmp)
 
 
@@ -147,14 +149,14 @@ def _no_constant(name):
 
 
 def check(argv, culprit=None, *, layout=None):
-    """The contract. Exit 0: no NaN and strict JSON, or (report, figures) the paths written, and no empty
+    """The contract. Exit 0: no NaN and strict JSON, or (report, figures, codegen) the paths written, and no empty
     path read as the current folder. Exit 2: stdout empty, one stderr line 'orthoglide: error: ...' naming
     the culprit, and no NaN unless one was given."""
     code, out, err, files = run(argv, layout=layout)
     if code == 0:
         assert err == "" and out.strip(), argv
         assert "" not in [v for k, v in zip(argv, argv[1:]) if k in ("--out", "--record")], f"{argv}: an empty path was accepted"
-        if argv[0] in ("report", "figures"):
+        if argv[0] in ("report", "figures", "codegen"):
             assert set(out.splitlines()) == set(files) - {"file"}, (argv, out, files)
         else:
             assert not NAN.search(out), (argv, out)
@@ -265,7 +267,7 @@ def test_a_missing_or_conflicting_option_is_named(case):
 
 
 FOLDERS = {"file/sub": False, "file": False, "a" * 300: False, "blocked": False, "new/deeper": True, "nan": True, "out": True}
-WRITERS = [["report", "--no-figures"], ["figures", "--draft", "--only", "fig5"]]
+WRITERS = [["report", "--no-figures"], ["figures", "--draft", "--only", "fig5"], ["codegen", "--target", "c"]]
 
 
 @settings(max_examples=25)

@@ -15,7 +15,7 @@ from derivations.model import px, py, pz, rx, ry, rz
 from orthoglide_sym import kinematics, workspace
 from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
 
-from .strategies import branch_points, workspace_points
+from .strategies import PELL, branch_points, workspace_points
 
 
 @given(workspace_points())
@@ -106,19 +106,6 @@ def test_generated_kinematics_match_50_digit_references(point):
     rho = gk.inverse_kinematics(*point, L, 1, 1, 1)
     np.testing.assert_allclose(rho, [float(v) for v in rho_ref], rtol=1e-14)
     np.testing.assert_allclose(gk.direct_kinematics(*rho, L, -1), point, atol=1e-14)
-
-
-# Q-axis joint values rho = (k, k, k) with L = n (exact doubles): 3 n^2 - 2 k^2 = j makes the margin of eq. (4)
-# 4 j / k^2, as small as 1/k^2 (a Pell equation: (n, k) -> (5n + 4k, 6n + 5k) keeps j), so that |det J^-1| at
-# the exact solution of the doubles falls on either side of SINGULAR_TOLERANCE, or the doubles lie just outside R_L.
-PELL = [
-    (4381729054565, 5366500187406),  # j = 3
-    (13949249426656, 17084271695059),  # j = 46
-    (16722853955299, 20481229616783),  # j = 25
-    (21104583009864, 25847729804189),  # j = 46
-    (1003026435839, 1228451483164),  # j = -29: outside R_L by a margin of 1e-22
-    (1445670959040, 1770578092804),  # j = -32
-]
 
 
 def _exact_dk(n, k):

@@ -83,6 +83,14 @@ def power_text(base: str, exponent: sp.Rational, square: str = "{0}**2", root: s
 
 
 class _NumPy(NumPyPrinter):
+    """`names` prints some symbols under other names (a refinement's subset copies), after the common subexpressions
+    are found on the original symbols: so that the sums keep the order, and the doubles, of the C target's."""
+
+    names: dict[sp.Symbol, str] = {}
+
+    def _print_Symbol(self, expr: sp.Symbol) -> str:
+        return self.names.get(expr) or super()._print_Symbol(expr)
+
     def _print_Infinity(self, expr: sp.Expr) -> str:
         return "numpy.inf"
 
@@ -349,30 +357,26 @@ class _Block:
     def __init__(self, printer: PythonCodePrinter, indent: str) -> None:
         self.printer, self.indent, self.lines, self.ops = printer, indent, [], 0
 
-    def text(self, e: sp.Basic, rename: dict[sp.Symbol, sp.Symbol]) -> str:
-        return self.printer.doprint(e.xreplace(rename)) if rename else self.printer.doprint(e)
-
-    def let(self, pairs: tuple[tuple[sp.Symbol, sp.Expr], ...], comment: str, rename: dict[sp.Symbol, sp.Symbol], prefix: str) -> None:
+    def let(self, pairs: tuple[tuple[sp.Symbol, sp.Expr], ...], comment: str, prefix: str) -> None:
         if comment:
             self.lines.append(f"{self.indent}# {comment}")
         for g, group in enumerate(groups(pairs)):
-            temps, reduced = cse([v.xreplace(rename) for _, v in group], prefix=f"{prefix}{g}_")
+            temps, reduced = cse([v for _, v in group], prefix=f"{prefix}{g}_")
             self.ops += count_ops(temps, reduced)
             for t, v in temps:
                 self.lines.append(f"{self.indent}{t} = {self.printer.doprint(v)}")
             for (sym, _), value in zip(group, reduced):
-                self.lines.append(f"{self.indent}{rename.get(sym, sym)} = {self.printer.doprint(value)}")
+                self.lines.append(f"{self.indent}{self.printer.doprint(sym)} = {self.printer.doprint(value)}")
 
-    def compensated(self, step: Compensated, rename: dict[sp.Symbol, sp.Symbol]) -> None:
+    def compensated(self, step: Compensated) -> None:
         self.lines.append(f"{self.indent}# {step.comment} (compensated)")
-        ops, result = compensated.expand(step.value.xreplace(rename), f"_dd_{step.symbol.name}_")
+        ops, result = compensated.expand(step.value, f"_dd_{step.symbol.name}_")
         self.ops += len(ops)
         for op in ops:
             args = ", ".join(a if isinstance(a, str) else self.printer.doprint(a) for a in op.args)
             self.lines.append(f"{self.indent}{op.target} = _{op.helper}({args})")
-        target = rename.get(step.symbol, step.symbol)
         value = f"{result[1]}[0] + {result[1]}[1]" if result[0] == "dd" else self.printer.doprint(result[1])
-        self.lines.append(f"{self.indent}{target} = {value}")
+        self.lines.append(f"{self.indent}{self.printer.doprint(step.symbol)} = {value}")
 
 
 def render_program(program: Program, module: Module) -> str:
@@ -401,10 +405,10 @@ def render_program(program: Program, module: Module) -> str:
         if isinstance(step, Let):
             pairs = live_pairs(step, needed)
             if pairs:
-                body.let(pairs, step.comment, {}, f"_t{k}_")
+                body.let(pairs, step.comment, f"_t{k}_")
         elif isinstance(step, Compensated):
             if step.symbol in needed:
-                body.compensated(step, {})
+                body.compensated(step)
         elif isinstance(step, Require):
             body.lines.append(f"{body.indent}# {step.comment}")
             body.lines.append(f"{body.indent}_failed = numpy.logical_not({printer.doprint(step.condition)})")
@@ -488,17 +492,18 @@ def _refine(body: _Block, step: Refine, needed: set[sp.Symbol], defined: set[sp.
     body.lines.append(f"{body.indent}# {step.comment}")
     body.lines.append(f"{body.indent}_i = numpy.flatnonzero({printer.doprint(step.condition)})")
     body.lines.append(f"{body.indent}if _i.size:")
-    inner = _Block(printer, body.indent + "    ")
-    rename: dict[sp.Symbol, sp.Symbol] = {}
-    for s in sorted((uses & defined) | local, key=lambda s: s.name):  # the others are the module's constants
-        rename[s] = sp.Symbol(f"_{s.name}_i")
+    rename = {s: f"_{s.name}_i" for s in sorted((uses & defined) | local, key=lambda s: s.name)}  # the others: module constants
+    subset = _printer("numpy")
+    subset.names = rename
+    inner = _Block(subset, body.indent + "    ")
+    for s, name in rename.items():
         if s in uses and s in defined:
-            inner.lines.append(f"{inner.indent}{rename[s]} = {s}[_i]")
+            inner.lines.append(f"{inner.indent}{name} = {s}[_i]")
     for j, (b, pairs) in enumerate(kept):
         if isinstance(b, Let):
-            inner.let(pairs, b.comment, rename, f"_r{k}_{j}_")
+            inner.let(pairs, b.comment, f"_r{k}_{j}_")
         else:
-            inner.compensated(b, rename)
+            inner.compensated(b)
     for t in back:
         inner.lines.append(f"{inner.indent}{t}[_i] = {rename[t]}")
     body.lines += inner.lines

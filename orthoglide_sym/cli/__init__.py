@@ -14,11 +14,11 @@ from collections.abc import Sequence
 
 from .. import __version__
 from ..errors import OrthoglideError
-from . import certify, constants, design, dk, figures, ik, indices, qaxis, report, sensitivity, verify, workspace
+from . import certify, codegen, constants, design, dk, figures, ik, indices, qaxis, report, sensitivity, verify, workspace
 from .support import Parser, UsageError
 
 # in the order of the paper
-SUBCOMMANDS = (verify, ik, dk, qaxis, indices, constants, design, certify, workspace, sensitivity, report, figures)
+SUBCOMMANDS = (verify, ik, dk, qaxis, indices, constants, design, certify, workspace, sensitivity, report, figures, codegen)
 
 
 def parser() -> argparse.ArgumentParser:
