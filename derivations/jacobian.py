@@ -140,6 +140,7 @@ def pose_steps(parallel: bool) -> tuple[Step, ...]:
             (SIZE > RANGE.symbol) | (SIZE * RANGE.symbol < 1),
             (Let(((RESCALE, ExponentScale(SIZE)), *((v, v * RESCALE) for v in inputs))),),
             "a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)",
+            guard=True,
         ),
         Let(
             (

@@ -40,7 +40,7 @@ import sympy as sp
 from . import checks, jacobian
 from . import evidence as stored_evidence
 from .claims import Claim, text, verdict_from
-from .codegen import Blend, Function, Let, Module, Out, Parameter, Program, Refine
+from .codegen import Function, Let, Module, Out, Parameter, Program, Refine
 from .codegen.source import Step
 from .model import px, py, pz, rx, ry, rz
 
@@ -348,7 +348,9 @@ def kernel_program() -> Program:
     m12_ = U[1] * (U[2] * SQ[0] + X[2]) + U[2] * X[1]
     tan_sum = sp.Symbol("tan2_sum")
     gram, g = largest_root_steps(tan_sum, tuple(TAN2), (m01_, m02_, m12_), "")
-    s1, s2, gap, c3_, p23, s2_gap, s23, disc23, root23, s2_quad = sp.symbols("sigma1 sigma2 gap c3 p23 sigma2_gap s23 disc23 root23 sigma2_quad")
+    s1, inv_s1, s2, gap, c3_, p23, s2_gap, s23, disc23, root23, s2_quad, use_quad = sp.symbols(
+        "sigma1 inv_sigma1 sigma2 gap c3 p23 sigma2_gap s23 disc23 root23 sigma2_quad use_quad"
+    )
     # C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): c2 = ||C||_F^2, adj M = C C^T
     cof = jacobian.COF
     v = sp.symbols("v0 v1 v2")
@@ -373,7 +375,7 @@ def kernel_program() -> Program:
         ),
         "where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M",
     )
-    l0, l1, l2, r1, r2, k12, lo, hi, mid0 = sp.symbols("l0 l1 l2 r1 r2 k12 lo hi mid0")
+    l0, l1, l2, r1, r2, absdet, k12, lo, hi, mid0 = sp.symbols("l0 l1 l2 r1 r2 absdet k12 lo hi mid0")
     steps = (
         *jacobian.pose_steps(parallel=True),
         Let(((tan_sum, TAN2[0] + TAN2[1] + TAN2[2]),), "M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest"),
@@ -392,33 +394,37 @@ def kernel_program() -> Program:
         Let(
             (
                 (s1, 1 + g["largest"]),
+                (inv_s1, 1 / s1),
                 (c3_, jacobian.DETJ**2),
-                (p23, c3_ / s1),
+                (p23, c3_ * inv_s1),
                 (gap, sp.sqrt(3) * g["t"] * g["sin_theta"]),
                 (s2_gap, (gap + sp.sqrt(gap**2 + 4 * p23)) / 2),
-                (s23, (c2_ - p23) / s1),
+                (s23, (c2_ - p23) * inv_s1),
                 (disc23, sp.Max(s23**2 - 4 * p23, 0)),
                 (root23, sp.sqrt(disc23)),
                 (s2_quad, (s23 + root23) / 2),
-                (s2, Blend(QUAD_WEIGHT * s23 * s2_gap < 2 * s1 * root23, s2_quad, s2_gap)),
+                (use_quad, sp.Piecewise((1, QUAD_WEIGHT * s23 * s2_gap < 2 * s1 * root23), (0, True))),
+                (s2, s2_quad * use_quad + s2_gap * (1 - use_quad)),
             ),
             "sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: "
-            "the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1",
+            "the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch "
+            "(exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1",
         ),
         repair,
         Let(
             (
                 (r1, sp.sqrt(s1)),
                 (r2, sp.sqrt(s2)),
-                (k12, 1 / (r1 * r2)),
-                (l0, r2 * k12),
-                (l1, r1 * k12),
-                (l2, r1 * r2 / sp.Abs(jacobian.DETJ)),
+                (absdet, sp.Abs(jacobian.DETJ)),
+                (k12, 1 / (r1 * r2 * absdet)),
+                (l0, r2 * absdet * k12),
+                (l1, r1 * absdet * k12),
+                (l2, (r1 * r2) ** 2 * k12),
                 (lo, sp.Min(l0, l1)),
                 (hi, sp.Max(l0, l1)),
                 (mid0, sp.Min(hi, l2)),
             ),
-            "the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)",
+            "the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)",
         ),
     )
     return Program(
@@ -429,6 +435,7 @@ def kernel_program() -> Program:
         outputs=(Out("factors", (sp.Min(lo, mid0), sp.Max(lo, mid0), sp.Max(hi, l2)), ("lambda_min", "lambda_mid", "lambda_max"), "the factors, ascending"),),
         steps=steps,
         batch="orthoglide_transmission_factors_batch",
+        kernel="transmission_factors_kernel",
         batch_doc="The kernel of a workspace scan: rho from orthoglide_inverse_kinematics, or from encoders.",
     )
 

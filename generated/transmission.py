@@ -348,7 +348,7 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
         the outputs are meaningful only where status is 0.
     """
 
-    # Total ops: 517
+    # Total ops: 524
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(px, py, pz, rx, ry, rz).shape, dtype=numpy.int8)
@@ -559,24 +559,27 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
         n1 = x10**2 + x11**2 + x12**2
         n2 = x20**2 + x21**2 + x22**2
         c2 = n0*v0**2 + n1*v1**2 + n2*v2**2
-        # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1
+        # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
         sigma1 = largest + 1
         del largest
+        inv_sigma1 = 1/sigma1
         c3 = det**2
-        p23 = c3/sigma1
+        p23 = c3*inv_sigma1
         del c3
         gap = numpy.sqrt(3)*sin_theta*t
         del sin_theta, t
         sigma2_gap = (1/2)*(gap + numpy.sqrt(gap**2 + 4*p23))
         del gap
-        s23 = (c2 - p23)/sigma1
+        s23 = inv_sigma1*(c2 - p23)
+        del inv_sigma1
         disc23 = numpy.maximum(0, -4*p23 + s23**2)
         del p23
         root23 = numpy.sqrt(disc23)
         del disc23
         sigma2_quad = (1/2)*(root23 + s23)
-        sigma2 = (sigma2_quad*(16*s23*sigma2_gap < 2*root23*sigma1) + sigma2_gap*(1.0 - (16*s23*sigma2_gap < 2*root23*sigma1)))
-        del sigma2_quad
+        use_quad = 1.0*(root23*sigma1 > 8*s23*sigma2_gap)
+        sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad
+        del sigma2_quad, use_quad
         # where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
         _i = numpy.flatnonzero((sigma1 > REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*REPAIR_RATIO*root23))
         if _i.size:
@@ -662,17 +665,23 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _sigma2_i = _product_i/_sigma1_i
             sigma2[_i] = _sigma2_i
         del _i, c2, n0, n1, n2, root23, s23, sigma2_gap, v0, v1, v2, x00, x01, x02, x10, x11, x12, x20, x21, x22
-        # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)
+        # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
         r1 = numpy.sqrt(sigma1)
         del sigma1
         r2 = numpy.sqrt(sigma2)
         del sigma2
-        k12 = 1/(r1*r2)
-        l0 = k12*r2
-        l1 = k12*r1
-        del k12
-        l2 = r1*r2/abs(det)
-        del det, r1, r2
+        absdet = abs(det)
+        del det
+        k12 = 1/(absdet*r1*r2)
+        _t19_2_0 = absdet*k12
+        del absdet
+        _t19_2_1 = r1*r2
+        l0 = _t19_2_0*r2
+        del r2
+        l1 = _t19_2_0*r1
+        del _t19_2_0, r1
+        l2 = _t19_2_1**2*k12
+        del _t19_2_1, k12
         lo = numpy.minimum(l0, l1)
         hi = numpy.maximum(l0, l1)
         del l0, l1
@@ -684,4 +693,321 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             numpy.broadcast_to(numpy.maximum(lo, mid0), _status.shape),
             numpy.broadcast_to(numpy.maximum(hi, l2), _status.shape),
             _status,
+        )
+
+
+def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+    """checked_transmission_factors without its checks, for callers that know their poses regular (a workspace scan): the same
+    doubles where the checks pass. Vectorised over 1-D arrays of one length.
+
+    Args:
+        px: tool point (px, py, pz) (p[0])
+        py: tool point (px, py, pz) (p[1])
+        pz: tool point (px, py, pz) (p[2])
+        rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
+        ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
+        rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+
+    Returns:
+        (lambda_min, lambda_mid, lambda_max): the factors, ascending (inf or NaN where a check of the checked form fails).
+    """
+
+    # Total ops: 493
+
+    with numpy.errstate(all="ignore"):  # inf or NaN at a singular pose, without warnings
+        # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
+        dx = px - rx
+        dy = py - ry
+        dz = pz - rz
+        dyz = dy*dz
+        inv = 1/(dx*dyz)
+        _t1_3_0 = dx*inv
+        ux = dyz*inv
+        del dyz
+        uy = _t1_3_0*dz
+        del dz
+        uz = _t1_3_0*dy
+        del _t1_3_0, dy
+        # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
+        qx = px**2
+        qy = py**2
+        qz = pz**2
+        tan2x = ux**2*(qy + qz)
+        tan2y = uy**2*(qx + qz)
+        tan2z = uz**2*(qx + qy)
+        # eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes
+        _t3_0_0 = dx*ry*rz
+        del dx
+        _t3_0_1 = py*rz
+        _t3_0_2 = pz*ry
+        num = _t3_0_0 + rx*(_t3_0_1 + _t3_0_2)
+        num_scale = (abs(_t3_0_1) + abs(_t3_0_2))*abs(rx) + abs(_t3_0_0)
+        del _t3_0_0, _t3_0_1, _t3_0_2
+        # where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps
+        _i = numpy.flatnonzero((abs(num) < CANCELLATION_LIMIT*num_scale))
+        if _i.size:
+            _num_i = num[_i]
+            _num_scale_i = num_scale[_i]
+            _px_i = px[_i]
+            _py_i = py[_i]
+            _pz_i = pz[_i]
+            _rx_i = rx[_i]
+            _ry_i = ry[_i]
+            _rz_i = rz[_i]
+            # eq. (6): the numerator from the exact inputs (compensated)
+            _dd_num_0 = _two_product(_ry_i, _rz_i)
+            _dd_num_1 = _dd_mul_d(_dd_num_0, _px_i)
+            _dd_num_2 = _dd_mul_d(_dd_num_0, _rx_i)
+            _dd_num_3 = _dd_scale(_dd_num_2, -1)
+            _dd_num_4 = _two_product(_py_i, _rx_i)
+            _dd_num_5 = _dd_mul_d(_dd_num_4, _rz_i)
+            _dd_num_6 = _two_product(_pz_i, _rx_i)
+            _dd_num_7 = _dd_mul_d(_dd_num_6, _ry_i)
+            _dd_num_8 = _dd_add(_dd_num_1, _dd_num_3)
+            _dd_num_9 = _dd_add(_dd_num_8, _dd_num_5)
+            _dd_num_10 = _dd_add(_dd_num_9, _dd_num_7)
+            _num_i = _dd_num_10[0] + _dd_num_10[1]
+            num[_i] = _num_i
+        del num_scale
+        # eq. (6): det J^-1
+        det = inv*num
+        del inv, num
+        # M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest
+        tan2_sum = tan2x + tan2y + tan2z
+        # the deviator B: M = (trace/3) I + B
+        mean = (1/3)*tan2_sum
+        del tan2_sum
+        b0 = -mean + tan2x
+        del tan2x
+        b1 = -mean + tan2y
+        del tan2y
+        b2 = -mean + tan2z
+        del tan2z
+        m01 = px*uy + ux*(py + qz*uy)
+        del qz
+        m02 = px*uz + ux*(pz + qy*uz)
+        del qy
+        m12 = py*uz + uy*(pz + qx*uz)
+        del qx
+        # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
+        _t8_0_0 = m01**2
+        _t8_0_1 = m02**2
+        _t8_0_2 = m12**2
+        e00 = _t8_0_0 + _t8_0_1 + b0**2
+        e11 = _t8_0_0 + _t8_0_2 + b1**2
+        del _t8_0_0
+        e22 = _t8_0_1 + _t8_0_2 + b2**2
+        del _t8_0_1, _t8_0_2
+        e01 = -b2*m01 + m02*m12
+        e02 = -b1*m02 + m01*m12
+        e12 = -b0*m12 + m01*m02
+        T2 = e00 + e11 + e22
+        T3 = b0*e00 + b1*e11 + b2*e22 + 2*e01*m01 + 2*e02*m02 + 2*e12*m12
+        h = (1/3)*T2**2
+        w00 = T2*e00 - T3*b0 - h
+        del b0, e00
+        w11 = T2*e11 - T3*b1 - h
+        del b1, e11
+        w22 = T2*e22 - T3*b2 - h
+        del b2, e22, h
+        w01 = T2*e01 - T3*m01
+        del e01, m01
+        w02 = T2*e02 - T3*m02
+        del e02, m02
+        w12 = T2*e12 - T3*m12
+        del e12, m12
+        W2 = w00**2 + 2*w01**2 + 2*w02**2 + w11**2 + 2*w12**2 + w22**2
+        del w00, w01, w02, w11, w12, w22
+        # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
+        rt = numpy.sqrt(T2)
+        q = 1/numpy.maximum(TINY, T2**2)
+        _t9_1_0 = numpy.sqrt(6)*q
+        del q
+        x = T3*_t9_1_0*rt
+        y = numpy.sqrt(W2)*_t9_1_0
+        del _t9_1_0
+        # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
+        tri_x0 = abs(x)
+        tri_t = 2*tri_x0 - 1
+        tri_c0 = tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(-tri_t*(tri_t*(9.877998681240881e-08*tri_t - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
+        del tri_t
+        tri_r = 1/(4*tri_c0**2 - 1)
+        tri_c1 = tri_c0 - 1/3*tri_r*(tri_c0*(4*tri_c0**2 - 3) - tri_x0)
+        del tri_x0
+        tri_s0 = tri_r*y*(8*tri_c0*tri_r*(tri_c0 - tri_c1) + 1)
+        del tri_c0, tri_r, y
+        tri_neg = 1.0*(x < 0)
+        del x
+        _t10_6_0 = numpy.sqrt(3)
+        cos_theta = (1/2)*_t10_6_0*tri_neg*tri_s0 - 1/2*tri_c1*(tri_neg - 2)
+        sin_theta = (1/2)*_t10_6_0*tri_c1*tri_neg - 1/2*tri_s0*(3*tri_neg - 2)
+        del _t10_6_0, tri_c1, tri_neg, tri_s0
+        # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
+        t = (1/3)*numpy.sqrt(6)*rt
+        del rt
+        largest = cos_theta*t + mean
+        del cos_theta, mean
+        # c2 = ||C||_F^2, C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): the squared 2x2 minors summed (no cancellation)
+        _t12_0_0 = py*rz
+        _t12_0_1 = pz*ry
+        _t12_0_2 = px*rz
+        _t12_0_3 = px*ry
+        _t12_0_4 = pz*rx
+        _t12_0_5 = py*rx
+        x00 = -_t12_0_0 - _t12_0_1 + ry*rz
+        x01 = _t12_0_2
+        x02 = _t12_0_3
+        x10 = _t12_0_0
+        del _t12_0_0
+        x11 = -_t12_0_2 - _t12_0_4 + rx*rz
+        del _t12_0_2
+        x12 = _t12_0_5
+        x20 = _t12_0_1
+        del _t12_0_1
+        x21 = _t12_0_4
+        del _t12_0_4
+        x22 = -_t12_0_3 - _t12_0_5 + rx*ry
+        del _t12_0_3, _t12_0_5
+        v0 = uy*uz
+        v1 = ux*uz
+        del uz
+        v2 = ux*uy
+        del ux, uy
+        n0 = x00**2 + x01**2 + x02**2
+        n1 = x10**2 + x11**2 + x12**2
+        n2 = x20**2 + x21**2 + x22**2
+        c2 = n0*v0**2 + n1*v1**2 + n2*v2**2
+        # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
+        sigma1 = largest + 1
+        del largest
+        inv_sigma1 = 1/sigma1
+        c3 = det**2
+        p23 = c3*inv_sigma1
+        del c3
+        gap = numpy.sqrt(3)*sin_theta*t
+        del sin_theta, t
+        sigma2_gap = (1/2)*(gap + numpy.sqrt(gap**2 + 4*p23))
+        del gap
+        s23 = inv_sigma1*(c2 - p23)
+        del inv_sigma1
+        disc23 = numpy.maximum(0, -4*p23 + s23**2)
+        del p23
+        root23 = numpy.sqrt(disc23)
+        del disc23
+        sigma2_quad = (1/2)*(root23 + s23)
+        use_quad = 1.0*(root23*sigma1 > 8*s23*sigma2_gap)
+        sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad
+        del sigma2_quad, use_quad
+        # where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
+        _i = numpy.flatnonzero((sigma1 > REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*REPAIR_RATIO*root23))
+        if _i.size:
+            _c2_i = c2[_i]
+            _n0_i = n0[_i]
+            _n1_i = n1[_i]
+            _n2_i = n2[_i]
+            _root23_i = root23[_i]
+            _s23_i = s23[_i]
+            _sigma1_i = sigma1[_i]
+            _sigma2_gap_i = sigma2_gap[_i]
+            _v0_i = v0[_i]
+            _v1_i = v1[_i]
+            _v2_i = v2[_i]
+            _x00_i = x00[_i]
+            _x01_i = x01[_i]
+            _x02_i = x02[_i]
+            _x10_i = x10[_i]
+            _x11_i = x11[_i]
+            _x12_i = x12[_i]
+            _x20_i = x20[_i]
+            _x21_i = x21[_i]
+            _x22_i = x22[_i]
+            # adj M = C C^T, its rows' dot products
+            _g01_i = _x00_i*_x10_i + _x01_i*_x11_i + _x02_i*_x12_i
+            _g02_i = _x00_i*_x20_i + _x01_i*_x21_i + _x02_i*_x22_i
+            _g12_i = _x10_i*_x20_i + _x11_i*_x21_i + _x12_i*_x22_i
+            _adj00_i = _n0_i*_v0_i**2
+            _adj11_i = _n1_i*_v1_i**2
+            _adj22_i = _n2_i*_v2_i**2
+            _adj01_i = _g01_i*_v0_i*_v1_i
+            _adj02_i = _g02_i*_v0_i*_v2_i
+            _adj12_i = _g12_i*_v1_i*_v2_i
+            # the deviator B: M = (trace/3) I + B
+            _adj_mean_i = (1/3)*_c2_i
+            _r14_1_1_0 = -_adj_mean_i
+            _adj_b0_i = _r14_1_1_0 + _adj00_i
+            _adj_b1_i = _r14_1_1_0 + _adj11_i
+            _adj_b2_i = _r14_1_1_0 + _adj22_i
+            _adj_m01_i = _adj01_i
+            _adj_m02_i = _adj02_i
+            _adj_m12_i = _adj12_i
+            # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
+            _r14_2_0_0 = _adj_m01_i**2
+            _r14_2_0_1 = _adj_m02_i**2
+            _r14_2_0_2 = _adj_m12_i**2
+            _adj_e00_i = _r14_2_0_0 + _r14_2_0_1 + _adj_b0_i**2
+            _adj_e11_i = _r14_2_0_0 + _r14_2_0_2 + _adj_b1_i**2
+            _adj_e22_i = _r14_2_0_1 + _r14_2_0_2 + _adj_b2_i**2
+            _adj_e01_i = -_adj_b2_i*_adj_m01_i + _adj_m02_i*_adj_m12_i
+            _adj_e02_i = -_adj_b1_i*_adj_m02_i + _adj_m01_i*_adj_m12_i
+            _adj_e12_i = -_adj_b0_i*_adj_m12_i + _adj_m01_i*_adj_m02_i
+            _adj_T2_i = _adj_e00_i + _adj_e11_i + _adj_e22_i
+            _adj_T3_i = _adj_b0_i*_adj_e00_i + _adj_b1_i*_adj_e11_i + _adj_b2_i*_adj_e22_i + 2*_adj_e01_i*_adj_m01_i + 2*_adj_e02_i*_adj_m02_i + 2*_adj_e12_i*_adj_m12_i
+            _adj_h_i = (1/3)*_adj_T2_i**2
+            _adj_w00_i = _adj_T2_i*_adj_e00_i - _adj_T3_i*_adj_b0_i - _adj_h_i
+            _adj_w11_i = _adj_T2_i*_adj_e11_i - _adj_T3_i*_adj_b1_i - _adj_h_i
+            _adj_w22_i = _adj_T2_i*_adj_e22_i - _adj_T3_i*_adj_b2_i - _adj_h_i
+            _adj_w01_i = _adj_T2_i*_adj_e01_i - _adj_T3_i*_adj_m01_i
+            _adj_w02_i = _adj_T2_i*_adj_e02_i - _adj_T3_i*_adj_m02_i
+            _adj_w12_i = _adj_T2_i*_adj_e12_i - _adj_T3_i*_adj_m12_i
+            _adj_W2_i = _adj_w00_i**2 + 2*_adj_w01_i**2 + 2*_adj_w02_i**2 + _adj_w11_i**2 + 2*_adj_w12_i**2 + _adj_w22_i**2
+            # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
+            _adj_rt_i = numpy.sqrt(_adj_T2_i)
+            _adj_q_i = 1/numpy.maximum(TINY, _adj_T2_i**2)
+            _r14_3_1_0 = numpy.sqrt(6)*_adj_q_i
+            _adj_x_i = _r14_3_1_0*_adj_T3_i*_adj_rt_i
+            _adj_y_i = _r14_3_1_0*numpy.sqrt(_adj_W2_i)
+            # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
+            _adj_tri_x0_i = abs(_adj_x_i)
+            _adj_tri_t_i = 2*_adj_tri_x0_i - 1
+            _adj_tri_c0_i = _adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(_adj_tri_t_i*(-_adj_tri_t_i*(_adj_tri_t_i*(9.877998681240881e-08*_adj_tri_t_i - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
+            _adj_tri_r_i = 1/(4*_adj_tri_c0_i**2 - 1)
+            _adj_tri_c1_i = _adj_tri_c0_i - 1/3*_adj_tri_r_i*(_adj_tri_c0_i*(4*_adj_tri_c0_i**2 - 3) - _adj_tri_x0_i)
+            _adj_tri_s0_i = _adj_tri_r_i*_adj_y_i*(8*_adj_tri_c0_i*_adj_tri_r_i*(_adj_tri_c0_i - _adj_tri_c1_i) + 1)
+            _adj_tri_neg_i = 1.0*(_adj_x_i < 0)
+            _adj_cos_theta_i = (1/2)*(-_adj_tri_c1_i*(_adj_tri_neg_i - 2) + numpy.sqrt(3)*_adj_tri_neg_i*_adj_tri_s0_i)
+            # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
+            _adj_t_i = (1/3)*numpy.sqrt(6)*_adj_rt_i
+            _adj_largest_i = _adj_cos_theta_i*_adj_t_i + _adj_mean_i
+            # sigma2 = (sigma1 sigma2)/sigma1, sigma1 sigma2 the largest root of adj M
+            _product_i = _adj_largest_i
+            _sigma2_i = _product_i/_sigma1_i
+            sigma2[_i] = _sigma2_i
+        del _i, c2, n0, n1, n2, root23, s23, sigma2_gap, v0, v1, v2, x00, x01, x02, x10, x11, x12, x20, x21, x22
+        # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
+        r1 = numpy.sqrt(sigma1)
+        del sigma1
+        r2 = numpy.sqrt(sigma2)
+        del sigma2
+        absdet = abs(det)
+        del det
+        k12 = 1/(absdet*r1*r2)
+        _t15_2_0 = absdet*k12
+        del absdet
+        _t15_2_1 = r1*r2
+        l0 = _t15_2_0*r2
+        del r2
+        l1 = _t15_2_0*r1
+        del _t15_2_0, r1
+        l2 = _t15_2_1**2*k12
+        del _t15_2_1, k12
+        lo = numpy.minimum(l0, l1)
+        hi = numpy.maximum(l0, l1)
+        del l0, l1
+        mid0 = numpy.minimum(hi, l2)
+
+        # Output terms
+        return (
+            numpy.minimum(lo, mid0),
+            numpy.maximum(lo, mid0),
+            numpy.maximum(hi, l2),
         )

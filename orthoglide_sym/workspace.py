@@ -70,8 +70,8 @@ Progress = Callable[[int, int], None]
 
 def factors_from_pose(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array) -> tuple[Array, Array, Array]:
     """(lambda_min, lambda_mid, lambda_max), ascending, by the generated kernel for one chunk of poses, unchecked
-    (infinite on the parallel singularity; the status the kernel also returns is dropped)."""
-    low, mid, high, _ = _gt.checked_transmission_factors(px, py, pz, rx, ry, rz)
+    (infinite on the parallel singularity)."""
+    low, mid, high = _gt.transmission_factors_kernel(px, py, pz, rx, ry, rz)
     return np.asarray(low, dtype=float), np.asarray(mid, dtype=float), np.asarray(high, dtype=float)
 
 

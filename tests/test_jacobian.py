@@ -1,11 +1,13 @@
 """The inverse Jacobian (5)-(7) against finite differences of the inverse kinematics, and Table 1."""
 
+import tracemalloc
+
 import numpy as np
 import pytest
 from hypothesis import given
 from orthoglide_sym.generated import jacobian as gj
 
-from orthoglide_sym import jacobian, kinematics
+from orthoglide_sym import chunks, jacobian, kinematics
 from orthoglide_sym.errors import SingularPoseError
 
 from .strategies import workspace_points
@@ -66,3 +68,17 @@ def test_jacobian_refuses_the_parallel_singularity():
     p2 = np.full(3, np.sqrt(1 / 6))
     with pytest.raises(SingularPoseError, match="parallel singularity"):
         jacobian.jacobian(p2)
+
+
+@pytest.mark.parametrize("function", [jacobian.inverse_jacobian, jacobian.jacobian])
+def test_jacobians_memory_is_bounded_by_the_chunk(function):
+    """Beyond the (N, 3, 3) result, the peak allocation does not grow with N (CHUNK points at a time)."""
+    peaks = []
+    for n in (3 * chunks.CHUNK, 12 * chunks.CHUNK):
+        p = np.random.default_rng(2).uniform(-0.4, 0.4, (n, 3))
+        tracemalloc.start()
+        result = function(p)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        peaks.append(peak - result.nbytes - p.nbytes // 8)
+    assert peaks[1] < 1.1 * peaks[0]

@@ -1,5 +1,7 @@
 """Inverse and direct kinematics (eqs. 3-4): round trips, branches, errors, 50-digit references."""
 
+import tracemalloc
+
 import mpmath
 import numpy as np
 import pytest
@@ -12,7 +14,7 @@ from orthoglide_sym.generated import kinematics as gk
 from derivations import kinematics as dkin
 from derivations.model import L as L_
 from derivations.model import px, py, pz, rx, ry, rz
-from orthoglide_sym import kinematics, workspace
+from orthoglide_sym import chunks, kinematics, workspace
 from orthoglide_sym.errors import InputError, OutsideWorkspaceError, SingularPoseError
 
 from .strategies import PELL, branch_points, workspace_points
@@ -151,3 +153,18 @@ def test_direct_kinematics_answers_a_regular_pose_next_to_the_border():
     p = kinematics.direct_kinematics(rho)
     assert np.all(np.isfinite(workspace.transmission_factors(p)))
     np.testing.assert_allclose(kinematics.inverse_kinematics(p), rho, rtol=1e-13)
+
+
+@pytest.mark.parametrize("function", [kinematics.inverse_kinematics, kinematics.direct_kinematics])
+def test_kinematics_memory_is_bounded_by_the_chunk(function):
+    """Beyond the (N, 3) result, the peak allocation does not grow with N (CHUNK points at a time)."""
+    peaks = []
+    for n in (3 * chunks.CHUNK, 12 * chunks.CHUNK):
+        x = np.random.default_rng(2).uniform(-0.4, 0.4, (n, 3))
+        x = kinematics.inverse_kinematics(x) if function is kinematics.direct_kinematics else x  # joint values of W0
+        tracemalloc.start()
+        result = function(x)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        peaks.append(peak - result.nbytes - x.nbytes // 8)  # the result, and a boolean mask of the input's size (its check)
+    assert peaks[1] < 1.1 * peaks[0]

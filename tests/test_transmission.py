@@ -2,6 +2,7 @@
 against 50-digit references, at double eigenvalues and near both singular surfaces."""
 
 import json
+import shutil
 import subprocess
 import sys
 import tracemalloc
@@ -33,7 +34,7 @@ def _pose(p):
 
 
 def _kernel(p, rho):
-    return np.array(workspace.factors_from_pose(*(np.atleast_1d(v) for v in (*p, *rho))))[:, 0]
+    return np.array(workspace.factors_from_pose(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in (*p, *rho))))[:, 0]
 
 
 def _svd(p, rho):
@@ -141,6 +142,24 @@ def test_kernel_error_is_within_the_conditioning_of_its_inputs(point):
     assert max(abs(float(o) - float(r)) / float(r) for o, r in zip(ours, reference)) <= bound
 
 
+ULPS = 32  # in units u = 2^-53: the measured worst is 13 (benchmarks/transmission.py), svd's reaches 1e10
+
+
+@given(st.one_of(workspace_points(margin=1e-9, L=1.0).map(lambda s: s[:2]), near_parallel_points(), near_serial_points()))
+@example((np.full(3, -0.5773), _pose(np.full(3, -0.5773))[1]))  # next to P1 (rho -> 0): every 2x2 minor small
+@example((np.full(3, 0.40824829), _pose(np.full(3, 0.40824829))[1]))  # next to P2, on the flat singularity
+def test_kernel_is_within_a_few_units_in_the_last_place_of_the_exact_factors(sample):
+    """Against the exact singular values of J^-1 at the given doubles (50 digits): within ULPS u for every factor,
+    near both singular surfaces too (the numerator of (6) compensated where it cancels, sigma2 by the form of
+    smaller error or from adj M), where numpy.linalg.svd loses eps cond(J^-1)."""
+    p, rho = sample
+    exact, _ = _reference(p, rho)
+    ours = _kernel(p, rho)
+    error = max(abs(float(o) - float(r)) / float(r) for o, r in zip(ours, exact)) / 2.0**-53
+    target(error)
+    assert error <= ULPS, (p, rho, ours)
+
+
 def test_root_formulas_are_exact_at_50_digits_on_both_routes():
     """The derived stages, evaluated in mpmath, give the eigenvalues of M = J^-1 J^-T (mpmath.eigsy);
     sigma_2 both from the gap and as the largest root of adj M over sigma_1."""
@@ -205,10 +224,10 @@ def test_transmission_factors_refuses_bad_points(point, error, words):
 
 
 def test_benchmark_script_runs_and_reports_points_per_second():
-    """benchmarks/transmission.py at a small size: its JSON keys and agreement (no timing is asserted)."""
+    """benchmarks/transmission.py at a small size: its JSON keys, agreement and accuracy (no timing is asserted)."""
     root = Path(__file__).resolve().parent.parent
     run = subprocess.run(
-        [sys.executable, str(root / "benchmarks" / "transmission.py"), "--points", "3000", "--json"],
+        [sys.executable, str(root / "benchmarks" / "transmission.py"), "--points", "3000", "--reference", "30", "--repeat", "1", "--json"],
         capture_output=True,
         text=True,
         check=True,
@@ -217,3 +236,11 @@ def test_benchmark_script_runs_and_reports_points_per_second():
     assert data["points"] == 3000 and data["kernel_points_per_s"] > 0 and data["svd_points_per_s"] > 0
     assert data["ratio"] == pytest.approx(data["kernel_points_per_s"] / data["svd_points_per_s"])
     assert data["max_relative_difference"] < 1e-9
+    if shutil.which("cc"):
+        assert data["c_points_per_s"] > 0 and data["c_ratio"] == pytest.approx(data["c_points_per_s"] / data["svd_points_per_s"])
+        assert data["c_max_relative_difference"] < 1e-9
+    else:
+        assert data["c_points_per_s"] is None and data["c_ratio"] is None
+    for errors in data["error_in_u_against_exact"].values():
+        assert max(errors["kernel"]) < 64  # units u = 2^-53 of the exact singular values of the given doubles
+    assert set(data["peak_bytes_beyond_result"]) == {"inverse_kinematics", "jacobian", "transmission_factors"}

@@ -8,11 +8,10 @@ named arguments) and a `Program` (input arrays, checked steps, output arrays, fo
 
 from .c import CModule
 from .python import header, render_function, render_module
-from .source import Arg, Blend, Compensated, ExponentScale, Function, Let, Module, Out, Parameter, Program, Refine, Require, Status
+from .source import Arg, Compensated, ExponentScale, Function, Let, Module, Out, Parameter, Program, Refine, Require, Status
 
 __all__ = [
     "Arg",
-    "Blend",
     "CModule",
     "Compensated",
     "ExponentScale",

@@ -88,10 +88,6 @@ class _C(C99CodePrinter):
     def _print_Relational(self, expr: sp.Expr) -> str:
         return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
 
-    def _print_Blend(self, expr: sp.Expr) -> str:
-        condition, a, b = (self._print(e) for e in expr.args)
-        return f"({condition} ? {a} : {b})"
-
     def _print_ExponentScale(self, expr: sp.Expr) -> str:
         return f"exponent_scale({self._print(expr.args[0])})"
 

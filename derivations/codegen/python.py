@@ -129,10 +129,6 @@ class _NumPy(NumPyPrinter):
     def _print_Relational(self, expr: sp.Expr) -> str:
         return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
 
-    def _print_Blend(self, expr: sp.Expr) -> str:
-        condition, a, b = (self._print(e) for e in expr.args)
-        return f"({a}*{condition} + {b}*(1.0 - {condition}))"
-
     def _print_ExponentScale(self, expr: sp.Expr) -> str:
         return f"numpy.ldexp(1.0, -numpy.frexp({self._print(expr.args[0])})[1])"
 
@@ -379,9 +375,12 @@ class _Block:
         self.lines.append(f"{self.indent}{self.printer.doprint(step.symbol)} = {value}")
 
 
-def render_program(program: Program, module: Module) -> str:
-    """A program as a numpy function of 1-D arrays: its outputs, then the status of each point."""
+def render_program(program: Program, module: Module, checked: bool = True) -> str:
+    """A program as a numpy function of 1-D arrays: its outputs, then the status of each point (`checked`), or its
+    unchecked kernel (the outputs only)."""
     printer = _printer("numpy")
+    if not checked:
+        return _render_kernel(program)
     needed = live(program)
     inputs = [s for a in program.inputs for s in a.symbols]
     names = tuple(s.name for s in inputs)
@@ -478,6 +477,49 @@ def _step_targets(step: Let | Compensated) -> list[sp.Symbol]:
     return [p for p, _ in step.pairs] if isinstance(step, Let) else [step.symbol]
 
 
+def _render_kernel(checked: Program) -> str:
+    """The unchecked form of a program: no requirement, no guard refinement, the outputs only."""
+    program = checked.unchecked()
+    printer = _printer("numpy")
+    needed = live(program)
+    inputs = [s for a in program.inputs for s in a.symbols]
+    names = tuple(s.name for s in inputs)
+    out_names = [n for o in program.outputs for n in o.names]
+    args_doc = [(s.name, f"{a.doc}" + (f" ({a.name}[{k}])" if len(a.symbols) > 1 else "")) for a in program.inputs for k, s in enumerate(a.symbols)]
+    returns = f"({', '.join(out_names)}): " + "; ".join(o.doc for o in program.outputs) + " (inf or NaN where a check of the checked form fails)."
+    doc = (
+        f"{checked.name} without its checks, for callers that know their poses regular (a workspace scan): the same\n"
+        f"doubles where the checks pass. Vectorised over 1-D arrays of one length."
+    )
+    body = _Block(printer, "        ")
+    for k, step in enumerate(program.steps):
+        if isinstance(step, Let):
+            pairs = live_pairs(step, needed)
+            if pairs:
+                body.let(pairs, step.comment, f"_t{k}_")
+        elif isinstance(step, Compensated):
+            if step.symbol in needed:
+                body.compensated(step)
+        elif isinstance(step, Refine):
+            _refine(body, step, needed, set(inputs) | assigned(program.steps[:k]), k)
+    temps, reduced = cse([v for o in program.outputs for v in o.values], prefix="_o")
+    outputs_use = {s.name for e in [*reduced, *(v for _, v in temps)] for s in e.free_symbols}
+    lines = [_signature(program.name, names, "Real", f"tuple[{', '.join(['numpy.ndarray'] * len(out_names))}]"), docstring(doc, args_doc, returns), ""]
+    lines.append(f"    # Total ops: {body.ops + count_ops(temps, reduced)}")
+    lines.append("")
+    lines.append("    with numpy.errstate(all=\"ignore\"):  # inf or NaN at a singular pose, without warnings")
+    lines += free_dead(body.lines, keep=outputs_use | set(names))
+    lines.append("")
+    lines.append("        # Output terms")
+    for t, v in temps:
+        lines.append(f"        {t} = {printer.doprint(v)}")
+    lines.append("        return (")
+    for e in reduced:
+        lines.append(f"            {printer.doprint(e)},")
+    lines.append("        )")
+    return "\n".join(lines) + "\n"
+
+
 def _refine(body: _Block, step: Refine, needed: set[sp.Symbol], defined: set[sp.Symbol], k: int) -> None:
     """A refinement on the subset where its condition holds: gather, recompute, scatter back what is needed after it."""
     printer = body.printer
@@ -536,5 +578,7 @@ def render_module(module: Module) -> str:
         parts.append("\n\n" + render_function(fn, module.backend))
     for program in module.programs:
         parts.append("\n\n" + render_program(program, module))
+        if program.kernel:
+            parts.append("\n\n" + render_program(program, module, checked=False))
     return "".join(parts)
 

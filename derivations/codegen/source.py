@@ -115,6 +115,7 @@ class Refine:
     condition: sp.Basic
     body: tuple[Let | Compensated, ...]
     comment: str
+    guard: bool = False  # part of the checks (a rescaling of extreme input): left out of an unchecked kernel
 
 
 Step = Let | Require | Compensated | Refine
@@ -138,6 +139,12 @@ class Program:
     fixed: tuple[tuple[sp.Symbol, sp.Expr], ...] = ()
     batch: str = ""
     batch_doc: str = ""
+    kernel: str = ""  # numpy name of an unchecked form: no requirement, no status, no guard refinement
+
+    def unchecked(self) -> Program:
+        """The program without its checks: the requirements and the guard refinements left out."""
+        steps = tuple(s for s in self.steps if not isinstance(s, Require) and not (isinstance(s, Refine) and s.guard))
+        return Program(self.kernel, self.c_name, self.doc, self.inputs, self.outputs, steps, self.fixed)
 
     def specialised(self) -> Program:
         """The program with the `fixed` arguments replaced by their values (the C target's form)."""
@@ -155,11 +162,11 @@ class Program:
                 return Require(sub(s.condition), s.status, s.comment)
             if isinstance(s, Compensated):
                 return Compensated(s.symbol, sub(s.value), s.comment)
-            return Refine(sub(s.condition), tuple(step(b) for b in s.body), s.comment)  # type: ignore[misc]
+            return Refine(sub(s.condition), tuple(step(b) for b in s.body), s.comment, s.guard)  # type: ignore[misc]
 
         inputs = tuple(a for a in self.inputs if not set(a.symbols) <= set(values))
         outputs = tuple(Out(o.name, tuple(sub(v) for v in o.values), o.names, o.doc) for o in self.outputs)
-        return Program(self.name, self.c_name, self.doc, inputs, outputs, tuple(step(s) for s in self.steps), (), self.batch, self.batch_doc)
+        return Program(self.name, self.c_name, self.doc, inputs, outputs, tuple(step(s) for s in self.steps), (), self.batch, self.batch_doc, self.kernel)
 
     def statuses(self) -> list[Status]:
         """The statuses the program can return, in the order of its requirements."""
@@ -389,11 +396,3 @@ def assigned(steps: Iterable[Step]) -> set[sp.Symbol]:
     """The names the (top-level) steps assign."""
     return _targets(s for s in steps if not isinstance(s, (Require, Refine)))
 
-
-class Blend(sp.Function):
-    """Blend(condition, a, b): a where the condition holds, else b, for finite a and b (both are computed).
-
-    Printed without a branch: the C target's conditional expression, numpy's a k + b (1 - k) with k the 0/1 of
-    the condition (exactly a or b for finite operands, and much faster than numpy.where on a random mask)."""
-
-    nargs = 3

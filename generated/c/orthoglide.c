@@ -374,7 +374,7 @@ int orthoglide_jacobian(const double p[3], const double rho[3], double j[9]) {
 
 // Velocity transmission factors at the pose (p, rho), ascending: the singular values of J (Section 4.3), checked.
 static int orthoglide_transmission_factors_point(const double p[3], const double rho[3], double factors[3]) {
-  // Total ops: 517
+  // Total ops: 524
 
   // Input arrays
   double px = p[0];
@@ -539,17 +539,19 @@ static int orthoglide_transmission_factors_point(const double p[3], const double
   double n2 = (x20*x20) + (x21*x21) + (x22*x22);
   double c2 = n0*(v0*v0) + n1*(v1*v1) + n2*(v2*v2);
 
-  // sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1
+  // sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
   double sigma1 = largest + 1;
+  double inv_sigma1 = 1.0/sigma1;
   double c3 = (det*det);
-  double p23 = c3/sigma1;
+  double p23 = c3*inv_sigma1;
   double gap = sqrt(3)*sin_theta*t;
   double sigma2_gap = (1.0/2.0)*(gap + sqrt((gap*gap) + 4*p23));
-  double s23 = (c2 - p23)/sigma1;
+  double s23 = inv_sigma1*(c2 - p23);
   double disc23 = (0 > -4*p23 + (s23*s23) ? 0 : -4*p23 + (s23*s23));
   double root23 = sqrt(disc23);
   double sigma2_quad = (1.0/2.0)*(root23 + s23);
-  double sigma2 = ((16*s23*sigma2_gap < 2*root23*sigma1) ? sigma2_quad : sigma2_gap);
+  double use_quad = ((root23*sigma1 > 8*s23*sigma2_gap) ? 1 : 0);
+  double sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad;
 
   // where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
   if ((sigma1 > ORTHOGLIDE_REPAIR_RATIO*sigma2_gap) && (16*s23 > 2*ORTHOGLIDE_REPAIR_RATIO*root23)) {
@@ -615,13 +617,16 @@ static int orthoglide_transmission_factors_point(const double p[3], const double
     sigma2 = product/sigma1;
   }
 
-  // the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)
+  // the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
   double r1 = sqrt(sigma1);
   double r2 = sqrt(sigma2);
-  double k12 = 1/(r1*r2);
-  double l0 = k12*r2;
-  double l1 = k12*r1;
-  double l2 = r1*r2/fabs(det);
+  double absdet = fabs(det);
+  double k12 = 1/(absdet*r1*r2);
+  const double _t19_2_0 = absdet*k12;
+  const double _t19_2_1 = r1*r2;
+  double l0 = _t19_2_0*r2;
+  double l1 = _t19_2_0*r1;
+  double l2 = (_t19_2_1*_t19_2_1)*k12;
   double lo = (l0 < l1 ? l0 : l1);
   double hi = (l0 > l1 ? l0 : l1);
   double mid0 = (hi < l2 ? hi : l2);
@@ -748,24 +753,29 @@ int orthoglide_transmission_factors_batch(const double *p, const double *rho, si
     const double n1 = (x10*x10) + (x11*x11) + (x12*x12);
     const double n2 = (x20*x20) + (x21*x21) + (x22*x22);
     const double c2 = n0*(v0*v0) + n1*(v1*v1) + n2*(v2*v2);
-    // sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)); sigma2 sigma3 = c3/sigma1
+    // sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
     const double sigma1 = largest + 1;
+    const double inv_sigma1 = 1.0/sigma1;
     const double c3 = (det*det);
-    const double p23 = c3/sigma1;
+    const double p23 = c3*inv_sigma1;
     const double gap = sqrt(3)*sin_theta*t;
     const double sigma2_gap = (1.0/2.0)*(gap + sqrt((gap*gap) + 4*p23));
-    const double s23 = (c2 - p23)/sigma1;
+    const double s23 = inv_sigma1*(c2 - p23);
     const double disc23 = (0 > -4*p23 + (s23*s23) ? 0 : -4*p23 + (s23*s23));
     const double root23 = sqrt(disc23);
     const double sigma2_quad = (1.0/2.0)*(root23 + s23);
-    const double sigma2 = ((16*s23*sigma2_gap < 2*root23*sigma1) ? sigma2_quad : sigma2_gap);
-    // the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), sorted (rounding may swap two that coincide)
+    const double use_quad = ((root23*sigma1 > 8*s23*sigma2_gap) ? 1 : 0);
+    const double sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad;
+    // the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
     const double r1 = sqrt(sigma1);
     const double r2 = sqrt(sigma2);
-    const double k12 = 1/(r1*r2);
-    const double l0 = k12*r2;
-    const double l1 = k12*r1;
-    const double l2 = r1*r2/fabs(det);
+    const double absdet = fabs(det);
+    const double k12 = 1/(absdet*r1*r2);
+    const double _t19_2_0 = absdet*k12;
+    const double _t19_2_1 = r1*r2;
+    const double l0 = _t19_2_0*r2;
+    const double l1 = _t19_2_0*r1;
+    const double l2 = (_t19_2_1*_t19_2_1)*k12;
     const double lo = (l0 < l1 ? l0 : l1);
     const double hi = (l0 > l1 ? l0 : l1);
     const double mid0 = (hi < l2 ? hi : l2);
