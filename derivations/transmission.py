@@ -440,8 +440,116 @@ def kernel_program() -> Program:
     )
 
 
+def _double(x: mpmath.mpf) -> mpmath.mpf:
+    return mpmath.mpf(float(x))
+
+
+def trisection_error() -> tuple[float, float, float]:
+    """(start error, cos error, sin error) of `trisection_steps`: the largest distance of the polynomial start from
+    cos(acos(x)/3) on [0, 1] (50 digits, 4001 nodes), and the largest errors of (cos theta, sin theta) computed in
+    double precision (mpmath at 53 bits, rounding every operation as IEEE doubles do) over 3theta in [0, pi] (2001
+    angles, x and y the doubles of cos 3theta and sin 3theta), in units u = 2^-53 against 50 digits."""
+    x_, y_, c_, s_ = sp.symbols("x y c s")
+    steps = trisection_steps(x_, y_, c_, s_, "")
+    names = [k for k, _ in steps[0].pairs]
+    lets = list(steps[0].pairs)
+    start = sp.lambdify([x_], dict(lets)[names[2]].xreplace({names[1]: 2 * sp.Abs(x_) - 1}), modules="mpmath")
+    worst_start = mpmath.mpf(0)
+    with mpmath.workdps(50):
+        for k in range(4001):
+            x = mpmath.mpf(k) / 4000
+            worst_start = max(worst_start, abs(start(x) - mpmath.cos(mpmath.acos(x) / 3)))
+    known = [x_, y_]
+    compiled = []
+    for name, value in lets:  # each step as a function of the earlier ones: rounded to 53 bits one step at a time
+        compiled.append((name, sp.lambdify(list(known), value, modules="mpmath")))
+        known.append(name)
+    worst_c = worst_s = mpmath.mpf(0)
+    for k in range(2001):
+        with mpmath.workdps(50):
+            phi = mpmath.pi * k / 2000
+            x, y = _double(mpmath.cos(phi)), _double(abs(mpmath.sin(phi)))
+            exact_c, exact_s = mpmath.cos(mpmath.atan2(y, x) / 3), mpmath.sin(mpmath.atan2(y, x) / 3)
+        with mpmath.workprec(53):
+            env: dict[sp.Symbol, mpmath.mpf] = {x_: x, y_: y}
+            for name, function in compiled:
+                env[name] = function(*env.values())
+        with mpmath.workdps(50):
+            worst_c = max(worst_c, abs(env[c_] - exact_c) / 2**-53)
+            worst_s = max(worst_s, abs(env[s_] - exact_s) / 2**-53)
+    return float(worst_start), float(worst_c), float(worst_s)
+
+
 def _kernel_claims() -> Iterator[Claim]:
-    yield from ()
+    """The kernel's formulas (generated checked_transmission_factors and the C target) against the derived ones."""
+    X, U, TAN2 = jacobian.X, jacobian.U, jacobian.TAN2
+    program = kernel_program()
+    pairs = dict(pair for s in program.steps if isinstance(s, Let) for pair in s.pairs)
+    squares = {jacobian.SQ[i]: X[i] ** 2 for i in range(3)}
+    values = {k: pairs[k].xreplace(squares) for k in (*TAN2, *(sp.Symbol(f"m{i}{j}") for i, j in ((0, 1), (0, 2), (1, 2))))}
+    plain_entries = {a: X[j] * U[i] for a, (i, j) in zip(A, ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)))}
+    M = gram().xreplace(plain_entries)
+    m_ok = all(sp.expand(M[i, i] - (1 + values[TAN2[i]])) == 0 for i in range(3)) and all(
+        sp.expand(M[i, j] - values[sp.Symbol(f"m{i}{j}")]) == 0 for i, j in ((0, 1), (0, 2), (1, 2))
+    )
+    # the deviator's invariants from B^2, for a traceless B
+    b0_, b1_, m01_, m02_, m12_ = sp.symbols("b0_ b1_ m01_ m02_ m12_")
+    free = {sp.Symbol("b0"): b0_, sp.Symbol("b1"): b1_, sp.Symbol("b2"): -b0_ - b1_, sp.Symbol("m01"): m01_, sp.Symbol("m02"): m02_, sp.Symbol("m12"): m12_}
+    lets: dict[sp.Symbol, sp.Expr] = {}
+    for name, value in next(s for s in program.steps if isinstance(s, Let) and "T2 = tr B^2" in s.comment).pairs:
+        lets[name] = value.xreplace(lets)  # the names of the step in the deviator's entries
+    derived = [e.xreplace(dict(zip(SPLIT[1:], (b0_, b1_, -b0_ - b1_, m01_, m02_, m12_)))) for e in deviator_invariants()]
+    ours = [lets[sp.Symbol(k)].xreplace(free) for k in ("T2", "T3", "W2")]
+    invariants_ok = all(sp.expand(a - b) == 0 for a, b in zip(ours, derived))
+    # cof(J^-1) = diag(v) cof(B): entrywise, rational in p and u (rho = p - 1/u); then c2 and adj M from its rows
+    v = sp.symbols("v0 v1 v2")
+    cof, x_ = jacobian.cofactors(), jacobian.COF
+    joints = {jacobian.Y[i]: X[i] - 1 / U[i] for i in range(3)}
+    scale = (U[1] * U[2], U[0] * U[2], U[0] * U[1])
+    cof_ok = all(sp.cancel(cofactors()[i, j].xreplace(plain_entries) - scale[i] * cof[i, j].xreplace(joints)) == 0 for i in range(3) for j in range(3))
+    c2_let = next(s for s in program.steps if isinstance(s, Let) and any(k == sp.Symbol("c2") for k, _ in s.pairs))
+    rows = {k: e for k, e in c2_let.pairs}
+    c2_sum = rows[sp.Symbol("c2")].xreplace({sp.Symbol(f"n{i}"): rows[sp.Symbol(f"n{i}")] for i in range(3)})
+    c2_ok = cof_ok and sp.expand(c2_sum - sum((v[i] * x_[i, k]) ** 2 for i in range(3) for k in range(3))) == 0
+    repair = next(s for s in program.steps if isinstance(s, Refine) and "adj M" in s.comment)
+    adj_let = dict(repair.body[0].pairs)
+    norms = {sp.Symbol(f"n{i}"): rows[sp.Symbol(f"n{i}")] for i in range(3)}
+    adj_ok = cof_ok and all(
+        sp.expand(adj_let[sp.Symbol(f"adj{i}{j}")].xreplace(adj_let).xreplace(norms) - sum(v[i] * x_[i, k] * v[j] * x_[j, k] for k in range(3))) == 0
+        for i in range(3)
+        for j in range(i, 3)
+    )  # = (C C^T)_ij, the derived adjugate(), with C = diag(v) cof(B)
+    # sigma2 from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1 and sigma2 sigma3 = c3/sigma1 (Vieta)
+    s1_, s3_, gap_ = sp.symbols("s1 s3 g", positive=True)
+    s2_ = s3_ + gap_
+    c2v, c3v = s1_ * s2_ + s1_ * s3_ + s2_ * s3_, s1_ * s2_ * s3_
+    total = (c2v - c3v / s1_) / s1_
+    quad_ok = sp.simplify((total + sp.sqrt(total**2 - 4 * c3v / s1_)) / 2 - s2_) == 0 and sp.simplify(total - s2_ - s3_) == 0
+    theta0 = sp.Symbol("theta0", real=True)
+    reflect_ok = sp.simplify(sp.expand_trig(sp.cos(sp.pi / 3 - theta0) - (sp.cos(theta0) / 2 + sp.sqrt(3) / 2 * sp.sin(theta0)))) == 0 and sp.simplify(
+        sp.expand_trig(sp.sin(sp.pi / 3 - theta0) - (sp.sqrt(3) / 2 * sp.cos(theta0) - sp.sin(theta0) / 2))
+    ) == 0
+    start, cos_error, sin_error = trisection_error()
+    holds = m_ok and invariants_ok and c2_ok and adj_ok and quad_ok and reflect_ok and start < 1e-10 and cos_error < 4 and sin_error < 4
+    yield verdict_from(
+        "sec4.3-kernel",
+        SECTION,
+        "The transmission-factor kernel of the numpy and C targets computes the singular values of J^-1",
+        "(the printed Section 4.3: the factors are the singular values of J)",
+        "M = I + diag(tan^2) + (m_ij), its deviator's T2, T3, W2 from B^2; theta by a polynomial start and a Newton step; "
+        "sigma2 from the gap or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1, or from adj M = C C^T, C = cof(J^-1)",
+        holds=holds,
+        method="numeric",
+        evidence=(
+            f"symbolic: M's entries equal the derived J^-1 J^-T ({m_ok}); T2, T3, W2 from B^2 equal deviator_invariants for a "
+            f"traceless B ({invariants_ok}); cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B) ({cof_ok}), so that c2 = sum v_i^2 |row i "
+            f"of cof(B)|^2 is the sum of the squared 2x2 minors of J^-1 ({c2_ok}) and adj M = C C^T ({adj_ok}); (s + sqrt(s^2 - 4 c3/sigma1))/2 = sigma2 for "
+            f"s = (c2 - c3/sigma1)/sigma1 (Vieta) ({quad_ok}); theta = pi/3 - theta0 for x < 0 ({reflect_ok}). Numeric (50 digits, "
+            f"and double precision emulated by mpmath at 53 bits): the degree-{TRISECTION_DEGREE} start of cos(acos(x)/3) is within "
+            f"{start:.2g} on [0, 1]; after the Newton step cos theta and sin theta are within {cos_error:.2g} u and {sin_error:.2g} u "
+            "(u = 2^-53) over 3theta in [0, pi]"
+        ),
+    )
 
 
 def claims() -> Iterator[Claim]:

@@ -20,7 +20,7 @@ def test_checked_in_generated_matches_fresh_regeneration_under_another_hash_seed
 @pytest.fixture
 def checked_in():
     """The checked-in files (equal to a fresh regeneration, by the test above)."""
-    return {p.name: p.read_text(encoding="utf-8") for p in generate.TARGET.iterdir() if p.is_file()}
+    return {name: (generate.TARGET / name).read_text(encoding="utf-8") for name in generate.present(generate.TARGET)}
 
 
 def test_check_reports_a_changed_a_missing_and_a_stale_file(checked_in, tmp_path):
@@ -48,4 +48,41 @@ def test_check_command_exits_nonzero_with_the_regenerate_command(checked_in, tmp
 
 def test_write_leaves_no_temporary_files(checked_in, tmp_path):
     generate.write(checked_in, tmp_path)
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(checked_in)
+    assert sorted(generate.present(tmp_path)) == sorted(checked_in) and not list(tmp_path.rglob(".*.tmp"))
+
+
+def test_check_compares_bytes_not_text(checked_in, tmp_path):
+    """CRLF line endings (`sed -i 's/$/\\r/'`) are a difference: the check compares bytes, and says what differs."""
+    target = tmp_path / "generated"
+    generate.write(checked_in, target)
+    path = target / "kinematics.py"
+    path.write_bytes(path.read_bytes().replace(b"\n", b"\r\n"))
+    problems = "".join(generate.check(checked_in, target))
+    assert "line endings differ in generated/kinematics.py" in problems
+
+
+def test_regenerated_files_get_the_umask_mode(checked_in, tmp_path):
+    """Not mkstemp's 0600: other users can read generated/ (0644 under the usual umask 022), subfolders included."""
+    old = os.umask(0o022)
+    try:
+        generate.write(checked_in, tmp_path)
+    finally:
+        os.umask(old)
+    modes = {p.relative_to(tmp_path).as_posix(): p.stat().st_mode & 0o777 for p in tmp_path.rglob("*") if p.is_file()}
+    assert modes and set(modes.values()) == {0o644} and "c/orthoglide.h" in modes
+
+
+def test_check_and_write_cover_the_c_subfolder(checked_in, tmp_path):
+    """Files under generated/c/ are listed, compared and written like the others; a stale one is removed; the
+    bytecode cache is not a generated file."""
+    target = tmp_path / "generated"
+    generate.write(checked_in, target)
+    (target / "c" / "old.c").write_text("", encoding="utf-8")
+    (target / "c" / "orthoglide.h").unlink()
+    (target / "__pycache__").mkdir()
+    (target / "__pycache__" / "kinematics.cpython-311.pyc").write_bytes(b"")
+    problems = "".join(generate.check(checked_in, target))
+    assert "missing in generated/: c/orthoglide.h" in problems and "stale in generated/: c/old.c" in problems
+    assert "pyc" not in problems
+    generate.write(checked_in, target)
+    assert generate.check(checked_in, target) == [] and not (target / "c" / "old.c").exists()

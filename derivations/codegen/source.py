@@ -396,3 +396,4 @@ def assigned(steps: Iterable[Step]) -> set[sp.Symbol]:
     """The names the (top-level) steps assign."""
     return _targets(s for s in steps if not isinstance(s, (Require, Refine)))
 
+
