@@ -281,11 +281,14 @@ def module() -> Module:
             Function(
                 f"{kind.lower()}_point_singular_values",
                 (r,),
-                tuple(v.subs(chi, chi_of_limit(kind)) for v in values),
+                values,
                 f"Singular values of J^-1 at the {kind} point whose x joint is at the limit r (L = 1), Section 5.1.\n\n"
                 "Unsorted; the transmission factors are their reciprocals. r is rho_max for the\n"
                 f"{kind}+ point and rho_min for the {kind}- point.",
                 ("r",),
+                ("the joint limit r, in units of L",),
+                "the three singular values",
+                where=((chi, chi_of_limit(kind)),),  # the values stay the paper's forms in chi
             )
         )
         functions.append(
@@ -295,6 +298,8 @@ def module() -> Module:
                 coordinate_of_limit(kind),
                 f"Cartesian coordinate a of the {kind} point {PLACEMENT[kind]} at the joint limit r (L = 1).",
                 ("r",),
+                ("the joint limit r, in units of L",),
+                "a, in units of L",
             )
         )
     return Module(

@@ -574,6 +574,9 @@ def claims() -> tuple[Claim, ...]:
     return (*_manipulability_claims(), *_condition_claims(), *_transmission_claims())
 
 
+CHI = ("the Q-axis parameter chi, eq. (7)",)
+
+
 def module() -> Module:
     transmission = tuple(e.rewrite(sp.Piecewise) for e in transmission_chi_range())  # numpy.select, no functools
     return Module(
@@ -581,13 +584,23 @@ def module() -> Module:
         source="dexterity",
         doc="Dexterity indices on the Q-axis and the chi ranges they admit, Section 4, eqs. (8)-(16).",
         functions=(
-            Function("qaxis_manipulability", (chi,), qaxis_manipulability(), "w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).", ("chi",)),
+            Function(
+                "qaxis_manipulability",
+                (chi,),
+                qaxis_manipulability(),
+                "w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).",
+                ("chi",),
+                CHI,
+                "w, the manipulability (|det J^-1|)",
+            ),
             Function(
                 "qaxis_condition_number",
                 (chi,),
                 qaxis_condition_number(),
                 "cond(J^-1(chi)) on the Q-axis, eq. (13): ratio of the eigenvalues 1 + 2chi and 1 - chi.",
                 ("chi",),
+                CHI,
+                "the condition number, >= 1",
             ),
             Function(
                 "qaxis_transmission_factors",
@@ -596,6 +609,8 @@ def module() -> Module:
                 "Velocity transmission factors on the Q-axis, Section 4.3 (eq. 15): (along the axis,\n"
                 "across it) = (1/(1 + 2chi), 1/(1 - chi)), the inverse eigenvalues of J^-1(chi).",
                 ("chi",),
+                CHI,
+                "(along the axis, across it)",
             ),
             Function(
                 "chi_range_from_manipulability",
@@ -605,6 +620,8 @@ def module() -> Module:
                 "closest to zero. ERRATUM eq. (10): chi2 = 1/2 + cos(phi/3 + pi/3), not cos(phi/3 - pi/3)\n"
                 "(that is the third root, in (1, 3/2)); phi = acos(1 - 2 Delta).",
                 ("Delta",),
+                ("the manipulability bound Delta, 0 < Delta < 1",),
+                "(chi1, chi2)",
             ),
             Function(
                 "chi_range_from_condition",
@@ -612,6 +629,8 @@ def module() -> Module:
                 condition_chi_range(),
                 "(chi1, chi2) with cond <= delta on [chi1, chi2], delta > 1: the inverses of (13).",
                 ("delta",),
+                ("the condition-number bound delta > 1",),
+                "(chi1, chi2)",
             ),
             Function(
                 "chi_range_from_transmission",
@@ -622,6 +641,8 @@ def module() -> Module:
                 "chi2 = min{1 - 1/lambda_max, (1/lambda_min - 1)/2} (the printed form bounds the\n"
                 "eigenvalues of J^-1; the two agree when lambda_max = 1/lambda_min).",
                 ("lambda_min", "lambda_max"),
+                ("the lower bound of the transmission factors, < 1", "the upper bound, > 1"),
+                "(chi1, chi2)",
             ),
         ),
     )

@@ -13,25 +13,37 @@ def q_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     Q+ point and rho_min for the Q- point.
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        the three singular values
     """
 
-    # Total ops: 17
+    # Total ops: 18
 
     # Intermediate terms (3)
-    _x0 = r - numpy.sqrt(3 - 2*r**2)
-    _x1 = _x0/numpy.sqrt(9 - 2*_x0**2)
-    _x2 = abs(_x1 + 1)
+    _w0 = r - numpy.sqrt(3 - 2*r**2)
+    chi = -_w0/numpy.sqrt(9 - 2*_w0**2)
+    _x0 = abs(chi - 1)
 
     # Output terms
     return (
-        abs(2*_x1 - 1),
-        _x2,
-        _x2,
+        abs(2*chi + 1),
+        _x0,
+        _x0,
     )
 
 
 def q_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the Q point (a, a, a) at the joint limit r (L = 1).
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        a, in units of L
     """
 
     # Total ops: 7
@@ -47,37 +59,45 @@ def r_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     R+ point and rho_min for the R- point.
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        the three singular values
     """
 
-    # Total ops: 67
+    # Total ops: 60
 
-    # Intermediate terms (15)
-    _x0 = r - numpy.sqrt(2 - r**2)
-    _x1 = _x0**2
-    _x2 = _x1 - 4
-    _x3 = -_x2
-    _x4 = _x0/numpy.sqrt(_x3)
-    _x5 = _x4 + 1
-    _x6 = 1/_x2
-    _x14 = _x1/_x2
-    _x7 = _x14**2
-    _x8 = _x0*_x1
-    _x9 = (1/(_x3*numpy.sqrt(_x3)))
-    _x10 = _x4*numpy.sqrt(-4*_x0*_x1**2/(_x3**2*numpy.sqrt(_x3)) + 7*_x1*_x6 - (_x14**2*_x14) - 12*_x4 - 2*_x7 + 16*_x8*_x9 + 12)
-    _x11 = _x1*_x6 + 2*_x4 + _x7 - 2*_x8*_x9 - 2
-    _x12 = 1/(_x5*(1 - _x4))
-    _x13 = (1/2)*numpy.sqrt(2)
+    # Intermediate terms (11)
+    _w0 = r - numpy.sqrt(2 - r**2)
+    chi = -_w0/numpy.sqrt(4 - _w0**2)
+    _x0 = chi - 1
+    _x1 = 2*chi
+    _x2 = chi**2
+    _x3 = _x2*chi
+    _x4 = 2*_x3
+    _x5 = _x2**2
+    _x6 = chi*numpy.sqrt((_x2**2*_x2) + 4*_x2**2*chi - 7*_x2 - 16*_x3 - 2*_x5 + 12*chi + 12)
+    _x7 = 1/(_x0*(chi + 1))
+    _x8 = (1/2)*numpy.sqrt(2)
 
     # Output terms
     return (
-        abs(_x5),
-        _x13*numpy.sqrt(_x12*(-_x10 - _x11)),
-        _x13*numpy.sqrt(_x12*(_x10 - _x11)),
+        abs(_x0),
+        _x8*numpy.sqrt(-_x7*(_x1 + _x2 - _x4 - _x5 + _x6 + 2)),
+        _x8*numpy.sqrt(_x7*(-_x1 - _x2 + _x4 + _x5 + _x6 - 2)),
     )
 
 
 def r_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the R point (a, a, 0) at the joint limit r (L = 1).
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        a, in units of L
     """
 
     # Total ops: 6
@@ -93,27 +113,39 @@ def s_point_singular_values(r: Real) -> tuple[Real, Real, Real]:
 
     Unsorted; the transmission factors are their reciprocals. r is rho_max for the
     S+ point and rho_min for the S- point.
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        the three singular values
     """
 
-    # Total ops: 20
+    # Total ops: 19
 
     # Intermediate terms (5)
-    _x0 = r - 1
-    _x1 = _x0**2
-    _x2 = _x1 - 1
-    _x3 = _x1/_x2
-    _x4 = _x0*numpy.sqrt(2 - _x3)/numpy.sqrt(-_x2)
+    _w0 = r - 1
+    chi = -_w0/numpy.sqrt(1 - _w0**2)
+    _x0 = chi**2
+    _x1 = chi*numpy.sqrt(_x0 + 2)
+    _x2 = _x0 + 1
 
     # Output terms
     return (
         1,
-        numpy.sqrt(-_x3 + _x4 + 1),
-        numpy.sqrt(-_x3 - _x4 + 1),
+        numpy.sqrt(-_x1 + _x2),
+        numpy.sqrt(_x1 + _x2),
     )
 
 
 def s_point_coordinate(r: Real) -> Real:
     """Cartesian coordinate a of the S point (a, 0, 0) at the joint limit r (L = 1).
+
+    Args:
+        r: the joint limit r, in units of L
+
+    Returns:
+        a, in units of L
     """
 
     # Total ops: 1

@@ -10,6 +10,12 @@ Real = float | numpy.ndarray
 
 def qaxis_manipulability(chi: Real) -> Real:
     """w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).
+
+    Args:
+        chi: the Q-axis parameter chi, eq. (7)
+
+    Returns:
+        w, the manipulability (|det J^-1|)
     """
 
     # Total ops: 6
@@ -23,6 +29,12 @@ def qaxis_manipulability(chi: Real) -> Real:
 
 def qaxis_condition_number(chi: Real) -> Real:
     """cond(J^-1(chi)) on the Q-axis, eq. (13): ratio of the eigenvalues 1 + 2chi and 1 - chi.
+
+    Args:
+        chi: the Q-axis parameter chi, eq. (7)
+
+    Returns:
+        the condition number, >= 1
     """
 
     # Total ops: 8
@@ -38,6 +50,12 @@ def qaxis_condition_number(chi: Real) -> Real:
 def qaxis_transmission_factors(chi: Real) -> tuple[Real, Real]:
     """Velocity transmission factors on the Q-axis, Section 4.3 (eq. 15): (along the axis,
     across it) = (1/(1 + 2chi), 1/(1 - chi)), the inverse eigenvalues of J^-1(chi).
+
+    Args:
+        chi: the Q-axis parameter chi, eq. (7)
+
+    Returns:
+        (along the axis, across it)
     """
 
     # Total ops: 6
@@ -55,6 +73,12 @@ def chi_range_from_manipulability(Delta: Real) -> tuple[Real, Real]:
     """(chi1, chi2) with w >= Delta on [chi1, chi2], 0 < Delta < 1: the roots of the cubic (10)
     closest to zero. ERRATUM eq. (10): chi2 = 1/2 + cos(phi/3 + pi/3), not cos(phi/3 - pi/3)
     (that is the third root, in (1, 3/2)); phi = acos(1 - 2 Delta).
+
+    Args:
+        Delta: the manipulability bound Delta, 0 < Delta < 1
+
+    Returns:
+        (chi1, chi2)
     """
 
     # Total ops: 13
@@ -71,6 +95,12 @@ def chi_range_from_manipulability(Delta: Real) -> tuple[Real, Real]:
 
 def chi_range_from_condition(delta: Real) -> tuple[Real, Real]:
     """(chi1, chi2) with cond <= delta on [chi1, chi2], delta > 1: the inverses of (13).
+
+    Args:
+        delta: the condition-number bound delta > 1
+
+    Returns:
+        (chi1, chi2)
     """
 
     # Total ops: 7
@@ -90,6 +120,13 @@ def chi_range_from_transmission(lambda_min: Real, lambda_max: Real) -> tuple[Rea
     ERRATUM eq. (16): chi1 = max{1 - 1/lambda_min, (1/lambda_max - 1)/2},
     chi2 = min{1 - 1/lambda_max, (1/lambda_min - 1)/2} (the printed form bounds the
     eigenvalues of J^-1; the two agree when lambda_max = 1/lambda_min).
+
+    Args:
+        lambda_min: the lower bound of the transmission factors, < 1
+        lambda_max: the upper bound, > 1
+
+    Returns:
+        (chi1, chi2)
     """
 
     # Total ops: 10

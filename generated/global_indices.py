@@ -39,6 +39,12 @@ CONSTANTS = ('mu_star', 'rho_SR', 'rho_RQ', 'mu_min_at_rho_SR', 'mu_min_at_rho_R
 
 def symmetric_rho_max(mu: Real) -> Real:
     """Upper joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36a).
+
+    Args:
+        mu: the lower bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        rho_max, in units of L
     """
 
     # Total ops: 12
@@ -53,6 +59,12 @@ def symmetric_rho_max(mu: Real) -> Real:
 def symmetric_rho_min(mu: Real) -> Real:
     """Lower joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36b):
     the Q- bound for mu >= mu*, the R- bound below.
+
+    Args:
+        mu: the lower bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        rho_min, in units of L
     """
 
     # Total ops: 19
@@ -67,6 +79,12 @@ def symmetric_rho_min(mu: Real) -> Real:
 
 def qq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_QQ, chi in (0, 1/4), eq. (28a).
+
+    Args:
+        chi: the curve's parameter chi
+
+    Returns:
+        (rho_min, rho_max), in units of L
     """
 
     # Total ops: 15
@@ -83,6 +101,12 @@ def qq_curve(chi: Real) -> tuple[Real, Real]:
 
 def rq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_RQ, chi in (-1/2, 0), eq. (30a).
+
+    Args:
+        chi: the curve's parameter chi
+
+    Returns:
+        (rho_min, rho_max), in units of L
     """
 
     # Total ops: 15
