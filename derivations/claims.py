@@ -2,7 +2,8 @@
 
 A verdict is never typed in: it is the outcome of a check in this module
 (`compare` for "printed form == derived form", `verdict_from` for statements
-checked some other way). The record is written to generated/claims.json.
+checked some other way), or `definition` for what the paper defines rather than
+claims. The record is written to generated/claims.json.
 """
 
 from __future__ import annotations
@@ -14,13 +15,16 @@ from dataclasses import asdict, dataclass
 import mpmath
 import sympy as sp
 
+from .typeset import Statement, parts, text  # text: the plain form of a statement, used by every derivation module
+
 CONFIRMED = "confirmed"
 ERRATUM = "erratum"
 DOMAIN_RESTRICTED = "domain-restricted"
 NOT_REPRODUCED = "not-reproduced"
 PENDING = "pending"
-VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING)
-METHODS = ("symbolic", "numeric", "certified")
+DEFINITION = "definition"  # the paper defines, nothing to check: never counted as confirmed
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, DEFINITION)
+METHODS = ("symbolic", "numeric", "certified", "definition")
 
 NUMERIC_DIGITS = 50
 NUMERIC_TOLERANCE = mpmath.mpf(10) ** -40
@@ -40,8 +44,10 @@ class Claim:
     evidence: str
     corrected: str | None = None
     domain: str | None = None
-    paper_latex: str | None = None
-    derived_latex: str | None = None
+    # the statements typeset (`typeset.parts`): text and formulas (LaTeX, MathML) in reading order; None for prose
+    paper_math: list[dict[str, str]] | None = None
+    derived_math: list[dict[str, str]] | None = None
+    corrected_math: list[dict[str, str]] | None = None
 
     def __post_init__(self) -> None:
         if self.verdict not in VERDICTS:
@@ -52,20 +58,11 @@ class Claim:
             raise ValueError(f"{self.id}: an erratum needs its corrected form")
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
+        if (self.verdict == DEFINITION) != (self.method == "definition"):
+            raise ValueError(f"{self.id}: a definition has verdict and method 'definition', and only a definition has")
 
-    def as_dict(self) -> dict[str, str | None]:
+    def as_dict(self) -> dict[str, object]:
         return asdict(self)
-
-
-def text(expr: object) -> str:
-    """Plain-text form of a SymPy object, for the record."""
-    if isinstance(expr, str):
-        return expr
-    return sp.sstr(expr, order="lex")
-
-
-def latex(expr: object) -> str | None:
-    return None if isinstance(expr, str) else sp.latex(expr)
 
 
 @dataclass(frozen=True)
@@ -97,7 +94,9 @@ def check_equal(
     First SymPy's simplify on the difference (an identity proof); when that does not
     close, evaluation of the difference at `points` rational points of `domain` with
     50 significant digits (a numeric check, tolerance 1e-40). A nonzero difference at
-    some point is a counterexample and is reported in the evidence.
+    some point is a counterexample and is reported in the evidence. Entries holding a
+    Max, Min or Piecewise (branches that simplify cannot settle) go straight to the
+    numeric check.
     """
     domain = domain or {}
     pm, dm = sp.Matrix([paper]) if not isinstance(paper, sp.MatrixBase) else paper, (
@@ -105,7 +104,11 @@ def check_equal(
     )
     if pm.shape != dm.shape:
         return Check(False, "symbolic", f"shapes differ: {pm.shape} vs {dm.shape}")
-    diff = (pm - dm).applyfunc(lambda e: sp.simplify(sp.radsimp(sp.simplify(e))))
+
+    def reduced(e: sp.Expr) -> sp.Expr:
+        return e if e.has(sp.Max, sp.Min, sp.Piecewise) else sp.simplify(sp.radsimp(sp.simplify(e)))
+
+    diff = (pm - dm).applyfunc(reduced)
     if all(e == 0 for e in diff):
         return Check(True, "symbolic", "identity: sympy.simplify(printed - derived) == 0")
     names = sorted(set().union(*(e.free_symbols for e in diff)), key=lambda s: s.name)
@@ -161,8 +164,9 @@ def compare(
         verdict=CONFIRMED if check.equal else ERRATUM,
         evidence=f"{derivation}; {check.evidence}",
         corrected=None if check.equal else text(derived),
-        paper_latex=latex(paper),
-        derived_latex=latex(derived),
+        paper_math=parts(paper),
+        derived_math=parts(derived),
+        corrected_math=None if check.equal else parts(derived),
     )
 
 
@@ -170,14 +174,14 @@ def verdict_from(
     id: str,
     section: str,
     title: str,
-    paper: str | sp.Basic,
-    derived: str | sp.Basic,
+    paper: Statement,
+    derived: Statement,
     *,
     holds: bool,
     method: str,
     evidence: str,
     holds_on: str | None = None,
-    corrected: str | None = None,
+    corrected: Statement | None = None,
 ) -> Claim:
     """Claim for a statement checked by a computation done by the caller.
 
@@ -190,7 +194,7 @@ def verdict_from(
         verdict = CONFIRMED
     elif holds_on:
         verdict = DOMAIN_RESTRICTED
-    elif corrected:
+    elif corrected is not None and text(corrected):
         verdict = ERRATUM
     else:
         verdict = NOT_REPRODUCED
@@ -203,10 +207,30 @@ def verdict_from(
         method=method,
         verdict=verdict,
         evidence=evidence,
-        corrected=None if holds else corrected,
+        corrected=None if holds or corrected is None else text(corrected) or None,
         domain=None if holds else holds_on,
-        paper_latex=latex(paper),
-        derived_latex=latex(derived),
+        paper_math=parts(paper),
+        derived_math=parts(derived),
+        corrected_math=None if holds or corrected is None else parts(corrected),
+    )
+
+
+def definition(id: str, section: str, title: str, paper: Statement, meaning: Statement, *, evidence: str) -> Claim:
+    """Claim for a statement the paper makes by definition: recorded as a definition, not as a confirmed result.
+
+    `meaning` says what the definition amounts to in the derivations' terms; `evidence`, where it is used.
+    """
+    return Claim(
+        id=id,
+        section=section,
+        title=title,
+        paper=text(paper),
+        derived=text(meaning),
+        method="definition",
+        verdict=DEFINITION,
+        evidence=evidence,
+        paper_math=parts(paper),
+        derived_math=parts(meaning),
     )
 
 

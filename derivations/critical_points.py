@@ -19,6 +19,7 @@ from . import jacobian, kinematics, printed
 from .claims import Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, chi, constraint_equations
+from .typeset import Prose
 
 SECTION = "5.1"
 a = sp.Symbol("a", real=True)  # the Cartesian coordinate of the point
@@ -110,6 +111,87 @@ def chi_of_limit(kind: str) -> sp.Expr:
     return sp.simplify(chi_of_coordinate(kind).subs(a, coordinate_of_limit(kind)))
 
 
+@cache
+def joint_of_chi(kind: str) -> sp.Expr:
+    """The x joint value (the one at the limit) of the point with parameter chi."""
+    _, rho = pose(kind)
+    return sp.simplify(rho[0].subs(a, coordinate_of_chi(kind)))
+
+
+@cache
+def limits(side: str) -> tuple[sp.Expr, sp.Expr]:
+    """The joint limits r of the '-' points (rho_min in (0, 1)) or of the '+' points (rho_max in (1, rho(P2))),
+    rho(P2) the flat singularity of the Q-axis (eq7-interval)."""
+    return (sp.Integer(0), sp.Integer(1)) if side == "-" else (sp.Integer(1), jacobian.qaxis_regular_rho_max())
+
+
+@cache
+def side_interval(kind: str, side: str) -> sp.Interval:
+    """The open chi interval swept by the point of `kind` as its limit r runs over `limits(side)`."""
+    ends = []
+    for k, end in enumerate(limits(side)):
+        value = sp.simplify(chi_of_limit(kind).subs(r, end))
+        ends.append(value if value.is_finite else sp.limit(chi_of_limit(kind), r, end, "+" if k == 0 else "-"))
+    return sp.Interval.open(min(ends), max(ends))
+
+
+def probe(interval: sp.Interval) -> sp.Rational:
+    """A rational point inside the open interval (which may be unbounded above)."""
+    lo, hi = interval.start, interval.end
+    mid = lo + 1 if hi == sp.oo else (lo + hi) / 2
+    return sp.nsimplify(sp.Rational(sp.N(mid, 15)))
+
+
+def zeros_inside(expr: sp.Expr, interval: sp.Interval, var: sp.Symbol = chi) -> list[sp.Expr]:
+    """The real zeros inside the open interval of the numerator of a rational function of `var` (exact root isolation)."""
+    numerator = sp.numer(sp.together(expr))
+    return [z for z in sp.real_roots(sp.Poly(numerator, var)) if interval.start < z < interval.end]
+
+
+def _without_abs(expr: sp.Expr, interval: sp.Interval) -> sp.Expr:
+    """expr with each |g(chi)| replaced by g or -g, g having one sign on the interval (no zero inside)."""
+
+    def resolve(g: sp.Expr) -> sp.Expr:
+        if zeros_inside(g, interval):
+            raise ArithmeticError(f"{g} changes sign on {interval}")
+        return g if g.subs(chi, probe(interval)) > 0 else -g
+
+    return expr.replace(sp.Abs, resolve)
+
+
+@cache
+def ordering_discriminant(kind: str) -> sp.Expr:
+    """Discriminant in sigma of the square-free characteristic polynomial: two distinct singular values meet only where it vanishes."""
+    numerator = sp.numer(sp.together(charpoly(kind)))
+    factors = [f for f, _ in sp.factor_list(numerator, sigma)[1] if sp.Poly(f, sigma).degree() > 0]
+    return sp.factor(sp.discriminant(sp.Poly(sp.prod(factors), sigma), sigma))
+
+
+@cache
+def singular_values_on(kind: str, side: str) -> tuple[sp.Expr, ...]:
+    """The distinct singular values at the '-' or '+' point of `kind`, in chi, ascending on `side_interval`.
+
+    The order is the same on the whole interval: the discriminant `ordering_discriminant` has no zero
+    inside it (checked here), so no two values cross; one rational probe then sorts them.
+    """
+    interval = side_interval(kind, side)
+    if zeros_inside(ordering_discriminant(kind), interval):
+        raise ArithmeticError(f"singular values at {kind}{side} cross on {interval}")
+    values = list(dict.fromkeys(_without_abs(v, interval) for v in singular_values_in_chi(kind)))
+    inside = probe(interval)
+    return tuple(sorted(values, key=lambda v: sp.N(v.subs(chi, inside), 30)))
+
+
+def smallest_singular_value(kind: str, side: str) -> sp.Expr:
+    """1/mu_max at the point: its smallest singular value (in chi)."""
+    return singular_values_on(kind, side)[0]
+
+
+def largest_singular_value(kind: str, side: str) -> sp.Expr:
+    """1/mu_min at the point: its largest singular value (in chi)."""
+    return singular_values_on(kind, side)[-1]
+
+
 # --------------------------------------------------------------------------------------------- claims
 
 
@@ -156,10 +238,8 @@ def _range_claim(id: str, eq: str, kind: str, printed_value: sp.Expr, printed_ra
         f"1 - rho_1^{power} = {text(below_one)} >= 0 for every r; rho^{power} - r^{power} = {text(above_limit)}",
         holds=plus_holds and minus_holds,
         method="symbolic",
-        corrected=(
-            f"{kind}+: rho_1 in [{text(low)}, 1) for rho_max in (1, sqrt(3/2)]: always below 1, so below rho_max; "
-            f"{kind}-: rho_2 in (rho_min, 1)"
-        ),
+        corrected=Prose(f"{kind}+: rho_1 in [", low, f", 1) for rho_max in (1, sqrt(3/2)]: always below 1, so below rho_max; "
+                   f"{kind}-: rho_2 in (rho_min, 1)"),
         evidence=(
             f"1 - rho_1^{power} = {text(below_one)} is a square (>= 0): the remaining joint never exceeds 1, "
             f"so the printed {kind}+ range {printed_ranges[kind + '+']} is empty; at rho_max = sqrt(3/2) it is {text(low)}. "
@@ -178,11 +258,11 @@ def _gram_claims(id: str, eq: str, kind: str, printed_matrix: sp.Matrix, label: 
     if as_labelled.equal:
         corrected, note = None, "equals J^-T J^-1 = (J J^T)^-1 as labelled"
     elif as_other.equal:
-        corrected = f"(J J^T)^-1 = J^-T J^-1 = {text(labelled)}; the printed matrix is J^-1 J^-T = (J^T J)^-1"
+        corrected = Prose("(J J^T)^-1 = J^-T J^-1 = ", labelled, "; the printed matrix is J^-1 J^-T = (J^T J)^-1")
         note = "the printed matrix is J^-1 J^-T = (J^T J)^-1, not (J J^T)^-1 = J^-T J^-1 as labelled (same eigenvalues)"
     else:
         wrong = [f"entry {divmod(k, 3)}: printed {text(e)}" for k, e in enumerate(printed_matrix) if sp.simplify(e - labelled[k]) != 0]
-        corrected = f"(J J^T)^-1 = J^-T J^-1 = {text(labelled)}"
+        corrected = Prose("(J J^T)^-1 = J^-T J^-1 = ", labelled)
         note = "neither product; mismatching entries vs J^-T J^-1: " + "; ".join(wrong)
     yield verdict_from(
         id,
@@ -220,7 +300,7 @@ def _spectrum_claims(id: str, eq: str, kind: str, printed_charpoly: sp.Expr, pri
         holds=all(c.equal for c in checks),
         method="symbolic" if all(c.method == "symbolic" for c in checks) else "numeric",
         evidence="each printed lambda^2 is a root of the derived characteristic polynomial: " + "; ".join(c.evidence for c in checks),
-        corrected="singular values: " + text(singular_values_in_chi(kind)),
+        corrected=Prose("singular values: ", sp.Tuple(*singular_values_in_chi(kind))),
     )
 
 

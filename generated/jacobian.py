@@ -15,6 +15,9 @@ SCALE_RANGE = 2.037035976334486e+90
 CANCELLATION_LIMIT = 0.125
 """Where |numerator of eq. (6)| < CANCELLATION_LIMIT times the sum of its terms' magnitudes, it is recomputed compensated."""
 
+# (-1/2, 1): the parallel singularities P2, P1 of the Q-axis, roots of det J^-1(chi) (eq7-interval); the Q-axis is regular between them
+QAXIS_SINGULAR_CHI = (-0.5, 1.0)
+
 SPLITTER = 134217729.0
 """2^27 + 1: Veltkamp's split of a double into two 26-bit halves."""
 

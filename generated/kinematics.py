@@ -98,6 +98,28 @@ def inverse_kinematics(px: Real, py: Real, pz: Real, L: Real, sx: Real, sy: Real
     )
 
 
+def sphere_margin(px: Real, py: Real, pz: Real, L: Real) -> Real:
+    """L^2 - |p|^2: positive inside the sphere |p| = L of Section 3.1 (a radicand of eq. (3) minus
+    the square of its own coordinate).
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+        L: link length
+
+    Returns:
+        the margin L^2 - |p|^2, in squared units of L
+    """
+
+    # Total ops: 7
+
+    # Intermediate terms (0)
+
+    # Output terms
+    return L**2 - px**2 - py**2 - pz**2
+
+
 def direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real) -> tuple[Real, Real, Real]:
     """Tool point (p_x, p_y, p_z) of the joint values rho, eq. (4).
 

@@ -15,7 +15,7 @@ from . import chunks
 from .errors import InputError
 from .generated import checks as _checks
 from .generated import kinematics as _gen
-from .validate import length, sign, vectors
+from .validate import label, length, show, sign, vectors
 
 __all__ = ["inverse_kinematics", "direct_kinematics", "SINGULAR_TOLERANCE", "SMALLEST_JOINT"]
 
@@ -53,8 +53,8 @@ def inverse_kinematics(p: Any, L: float = 1.0, branch: tuple[int, int, int] = (1
     chunks.raise_for(
         status,
         {
-            _checks.OUTSIDE_WORKSPACE: lambda i: f"p = {_at(p, i)} is outside the cylinders C_L of L = {L:g}: no inverse kinematics",
-            _checks.SERIAL_SINGULARITY: lambda i: f"p = {_at(p, i)} is a serial singularity of L = {L:g} (a bar orthogonal to its prismatic axis)",
+            _checks.OUTSIDE_WORKSPACE: lambda i: f"p = {_at(p, i)} is outside the cylinders C_L ({label('L')} = {L:g}): no inverse kinematics",
+            _checks.SERIAL_SINGULARITY: lambda i: f"p = {_at(p, i)} is a serial singularity ({label('L')} = {L:g}; a bar orthogonal to its prismatic axis)",
         },
     )
     return rho.reshape(p.shape)
@@ -67,7 +67,7 @@ def _branch(branch: Any) -> tuple[int, int, int]:
     except (TypeError, InputError):
         signs = ()
     if len(signs) != 3:
-        raise InputError(f"branch must be three signs +1/-1, got {branch!r}")
+        raise InputError(f"{label('branch')} must be three signs +1/-1, got {show(branch)}")
     return signs[0], signs[1], signs[2]
 
 
@@ -87,16 +87,17 @@ def direct_kinematics(rho: Any, L: float = 1.0, mode: int = -1) -> Array:
     if np.any(rho <= 0):
         raise InputError(f"rho must be positive (eq. 2), got {_first(np.any(rho <= 0, axis=-1), rho)}")
     if np.any(rho > 2 * L):
-        raise InputError(f"rho must be at most 2L = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
+        raise InputError(f"rho must be at most 2 x {label('L')} = {2 * L:g} (eq. 2), got {_first(np.any(rho > 2 * L, axis=-1), rho)}")
     if np.any(rho < SMALLEST_JOINT * L):
-        raise InputError(f"rho must be at least {SMALLEST_JOINT:g} L, got {_first(np.any(rho < SMALLEST_JOINT * L, axis=-1), rho)}")
+        small = _first(np.any(rho < SMALLEST_JOINT * L, axis=-1), rho)
+        raise InputError(f"rho must be at least {SMALLEST_JOINT:g} x {label('L')} = {SMALLEST_JOINT * L:g}, got {small}")
     p, status = chunks.run(_gen.checked_direct_kinematics, rho.reshape(-1, 3), L, mode, width=3)
     chunks.raise_for(
         status,
         {
-            _checks.OUTSIDE_WORKSPACE: lambda i: f"rho = {_at(rho, i)} is outside the region R_L of L = {L:g}: no direct kinematics",
+            _checks.OUTSIDE_WORKSPACE: lambda i: f"rho = {_at(rho, i)} is outside the region R_L ({label('L')} = {L:g}): no direct kinematics",
             _checks.PARALLEL_SINGULARITY: lambda i: (
-                f"rho = {_at(rho, i)} is a parallel singularity of L = {L:g} (|det J^-1| <= {SINGULAR_TOLERANCE:g} at its solution)"
+                f"rho = {_at(rho, i)} is a parallel singularity ({label('L')} = {L:g}; |det J^-1| <= {SINGULAR_TOLERANCE:g} at its solution)"
             ),
         },
     )

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import argparse
 from importlib import resources
-from pathlib import Path
 from typing import Any
 
 from ..atomic import write_atomic
 from ..errors import InputError
-from .support import output_folder
+from ..validate import show
+from .support import command, output_folder, print_paths, runs
 
 TARGETS = {"c": "c"}
 """Target -> its folder in orthoglide_sym.generated (generated/ in the repository)."""
@@ -23,21 +23,21 @@ def sources(target: str) -> dict[str, bytes]:
 
 def run(args: argparse.Namespace) -> None:
     files = sources(args.target)
-    out = output_folder("--out", args.out)
-    targets = [out / name for name in files]
-    for path in targets:  # every target checked before any is written
-        if path.exists() and not path.is_file():
-            raise InputError(f"--out: {str(path)!r} exists and is not a regular file")
-    for path in targets:
+    out = output_folder("--out", args.out, files)  # every target checked before any is written
+    written = []
+    for name, data in files.items():
         try:
-            write_atomic(Path(path), files[path.name])
+            write_atomic(out / name, data)
         except OSError as exc:
-            raise InputError(f"--out: cannot write {str(path)!r}: {exc.strerror or exc}") from None
-        print(path)
+            raise InputError(f"--out: cannot write {show(str(out / name))}: {exc.strerror or exc}") from None
+        written.append(out / name)
+    print_paths(written)
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("codegen", help="write the generated C99 code (orthoglide.h, orthoglide.c, a controller-loop example)")
+    p = command(sub, "codegen", "write the generated C99 code (orthoglide.h, orthoglide.c, a controller-loop example)",
+                units="the generated functions take lengths in any one unit (that of L)",
+                examples=["codegen --target c --out orthoglide-c"])
     p.add_argument("--target", required=True, choices=sorted(TARGETS), help="the language: c (C99, <math.h> only)")
     p.add_argument("--out", required=True, help="output folder")
-    p.set_defaults(run=run)
+    runs(p, run)
