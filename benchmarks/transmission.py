@@ -19,6 +19,14 @@ the J^-1 of the given doubles (50 digits, mpmath) on K of the points and on K po
 and the serial singularities, in units u = 2^-53. Then the peak memory that inverse_kinematics, jacobian
 and transmission_factors allocate beyond their input and result on N points (tracemalloc): bounded by
 the chunk. A script, not a test: timings depend on the machine (CPU time, the best of --repeat runs).
+
+The largest relative difference against svd (about 4e-11 on the default points) is svd's error, not the
+kernel's: `largest_difference_against_svd` computes the exact factors where the two differ most. There
+the pose is next to the parallel singularity (condition number lambda_max/lambda_min near 10^6) and
+svd, backward stable, loses about u times the condition number on lambda_max, 1/s_min; the kernel
+takes s_min from det J^-1 of eq. (6), whose numerator is recomputed compensated where its terms cancel,
+and stays within a few u. A closed form without that compensation loses as much as svd there (its
+det J^-1 has the numerator's cancellation): that refinement is what brings it to a few units.
 """
 
 from __future__ import annotations
@@ -147,6 +155,17 @@ def relative_difference(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.max(np.abs(a - b) / b))
 
 
+def attribute(p: np.ndarray, rho: np.ndarray, methods: dict[str, np.ndarray], k: int, worst: int = 20) -> dict[str, object]:
+    """Who is wrong where the kernel and svd differ most: at the `worst` points of largest relative difference
+    (of min(k, 20)), the error of each method against the exact factors in u = 2^-53 (min, mid, max), and the
+    condition number lambda_max/lambda_min there (svd loses about u times it on lambda_max)."""
+    ours, reference = methods["kernel"], methods["svd"]
+    points = np.argsort((np.abs(ours - reference) / reference).max(axis=1))[-min(k, worst):]
+    exact = exact_factors(p[points], rho[points])
+    errors = {m: [float(e) for e in (np.abs(v[points] - exact) / exact / U).max(axis=0)] for m, v in methods.items()}
+    return {"points": int(len(points)), "error_in_u": errors, "largest_condition_number": float((exact[:, 2] / exact[:, 0]).max())}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=10**6, help="number of points (default 10^6)")
@@ -168,6 +187,8 @@ def main(argv: list[str] | None = None) -> int:
         "ratio": svd_time / kernel_time,
         "max_relative_difference": relative_difference(ours, reference),
     }
+    if args.reference:
+        result["largest_difference_against_svd"] = attribute(p, rho, {"kernel": ours, "svd": reference}, args.reference)
     compiler = shutil.which("cc")
     kernels: dict[str, CKernel] = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -210,6 +231,11 @@ def main(argv: list[str] | None = None) -> int:
                   f"largest relative difference {result[key + '_max_relative_difference']:.1e}")
         if not kernels:
             print("C kernel: no C compiler (cc) on PATH")
+        if "largest_difference_against_svd" in result:
+            worst = result["largest_difference_against_svd"]
+            print(f"where the kernel and svd differ most ({worst['points']} points, condition number up to "  # type: ignore[index]
+                  f"{worst['largest_condition_number']:.3g}), error against the exact factors in u (min, mid, max): "  # type: ignore[index]
+                  + "; ".join(f"{m} {', '.join(f'{e:.3g}' for e in errors)}" for m, errors in worst["error_in_u"].items()))  # type: ignore[index]
         for name, methods in result.get("error_in_u_against_exact", {}).items():  # type: ignore[union-attr]
             print(f"largest error against the exact factors, {name}, in u = 2^-53 (min, mid, max): "
                   + "; ".join(f"{m} {', '.join(f'{e:.3g}' for e in errors)}" for m, errors in methods.items()))

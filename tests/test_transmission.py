@@ -243,4 +243,6 @@ def test_benchmark_script_runs_and_reports_points_per_second():
         assert data["c_points_per_s"] is None and data["c_ratio"] is None
     for errors in data["error_in_u_against_exact"].values():
         assert max(errors["kernel"]) < 64  # units u = 2^-53 of the exact singular values of the given doubles
+    worst = data["largest_difference_against_svd"]
+    assert worst["points"] == 20 and max(worst["error_in_u"]["kernel"]) < 64 and worst["largest_condition_number"] > 1
     assert set(data["peak_bytes_beyond_result"]) == {"inverse_kinematics", "jacobian", "transmission_factors"}
