@@ -24,7 +24,6 @@ CALLS = {"sqrt", "cbrt", "hypot", "power", "float_power"}
 EXCLUDED = {"certify/formulas.py"}
 
 ALLOWED = {
-    ("workspace.py", "factors_from_pose"): "det(J^-1 J^-T) = det(J^-1)^2 and det(adj M) = det(M)^2, the inputs of the generated transmission kernels",
     ("workspace.py", "_directions"): "the quadrature's unit directions: sin of the polar angle from its cosine",
     ("workspace.py", "_ray_volumes"): "volume of the ball of radius r as a fraction of the unit ball, r^3",
     ("workspace.py", "volume"): "the quadrature grid: n x 2n directions for the requested number of samples",
