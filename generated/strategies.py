@@ -5,12 +5,25 @@ the largest cube in a joint box (Proposition 2) and the software limit of Sectio
 """
 import numpy
 
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
 
-def cube_joint_range(p_min, p_max):
+
+def cube_joint_range(p_min: Real, p_max: Real) -> tuple[Real, Real]:
     """(lowest, highest) joint value over the cube [p_min, p_max]^3, p_min <= 0 <= p_max, eq. (39)
     generalised: p_min + sqrt(1 - 2 max(p_min^2, p_max^2)) at a vertex next to Q-, p_max + 1 at the
     face point S+ (strategy 1, step iii).
+
+    Args:
+        p_min: the cube's lowest coordinate, p_min <= 0, in units of L
+        p_max: the cube's highest coordinate, p_max >= 0, in units of L
+
+    Returns:
+        (rho_min, rho_max) spanned by the cube, in units of L
     """
+
+    # Total ops: 9
+
     # Intermediate terms (0)
 
     # Output terms
@@ -20,11 +33,21 @@ def cube_joint_range(p_min, p_max):
     )
 
 
-def largest_cube(rho_min, rho_max):
+def largest_cube(rho_min: Real, rho_max: Real) -> tuple[Real, Real]:
     """(p_min, p_max) of the largest cube [p_min, p_max]^3 inside [rho_min, rho_max]^3, Proposition 2:
     p_max = rho_max - 1, p_min the larger of the Q coordinate of eq. (17) at rho_min and
     rho_min - sqrt(1 - 2 p_max^2) (strategies 2 and 3, step ii).
+
+    Args:
+        rho_min: the lower joint limit, in units of L
+        rho_max: the upper joint limit, in units of L
+
+    Returns:
+        (p_min, p_max) of the largest cube, in units of L
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = rho_max - 1
 
@@ -35,10 +58,19 @@ def largest_cube(rho_min, rho_max):
     )
 
 
-def software_joint_sum_limit(r):
+def software_joint_sum_limit(r: Real) -> Real:
     """rho_x + rho_y + rho_z at the Q point of joint value r; at r = rho(Q+) it is strategy 1's software
     limit rho_x + rho_y + rho_z <= 3 rho(Q+) of Section 6.
+
+    Args:
+        r: the joint value of the Q point, in units of L
+
+    Returns:
+        rho_x + rho_y + rho_z there, in units of L
     """
+
+    # Total ops: 1
+
     # Intermediate terms (0)
 
     # Output terms
