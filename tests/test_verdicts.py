@@ -24,6 +24,8 @@ PINNED = {
     "eq4-roots":                   ("confirmed", "symbolic"),
     "eq4-index-m":                 ("confirmed", "symbolic"),
     "eq4-region":                  ("confirmed", "symbolic"),
+    "eq3-checked":                 ("confirmed", "symbolic"),
+    "eq4-checked":                 ("confirmed", "symbolic"),
     # Section 3.1
     "eq5":                         ("confirmed", "symbolic"),
     "eq6":                         ("confirmed", "symbolic"),
@@ -36,6 +38,7 @@ PINNED = {
     "eq7-monotone":                ("confirmed", "symbolic"),
     "eq7-inverse":                 ("confirmed", "numeric"),
     "table1":                      ("erratum", "symbolic"),
+    "eq5-checked":                 ("confirmed", "symbolic"),
     # Section 4.1
     "eq8":                         ("confirmed", "symbolic"),
     "eq9":                         ("domain-restricted", "symbolic"),
@@ -117,6 +120,7 @@ PINNED = {
     "sec6-pareto":                 ("domain-restricted", "numeric"),
     # Section 4.3
     "sec4.3-transmission-factors": ("confirmed", "symbolic"),
+    "sec4.3-kernel":               ("confirmed", "numeric"),
     # Section 3.1
     "fig3-volume":                 ("not-reproduced", "numeric"),
     # Section 4.3
