@@ -96,6 +96,21 @@ def test_runtime_indices_equal_a_dense_brute_force_across_the_switches_to_1e_9()
         assert abs(r.mu_max - oracle.high.value) <= 1e-9 * oracle.high.value, (lo, hi, r.mu_max, oracle.high.value)
 
 
+def test_runtime_indices_just_below_the_switch_to_q_minus_to_1e_9():
+    """mu_min moves from an interior dip of the edge (lo, lo, t) to the vertex Q- as rho_min grows past about 0.2398
+    (claim eq27). Just below the switch, located here by bisecting the brute force's stratum, the dip wins by less
+    than one zoom stencil resolves: the search must keep refining it although it starts behind Q- (a candidate dropped
+    as soon as it is behind is 1e-7 off 1e-6 below the switch)."""
+    hi, (below, above) = 1.22, (0.2390, 0.2405)
+    for _ in range(30):
+        mid = (below + above) / 2
+        below, above = (mid, above) if bf.joint_box_extremes(mid, hi, resolution=24).low.stratum == "edge" else (below, mid)
+    lows = below - np.geomspace(1e-8, 1e-6, 6)
+    for lo, r in zip(lows, indices.global_indices(lows, hi)):
+        oracle = bf.joint_box_extremes(lo, hi, resolution=24).low
+        assert oracle.stratum == "edge" and abs(r.mu_min - oracle.value) <= 1e-9, (lo, r.mu_min, oracle.value)
+
+
 @settings(max_examples=15)
 @given(st.floats(0.02, 0.99), st.floats(1.005, 1.2245))
 def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):

@@ -32,6 +32,16 @@ def test_jacobian_is_the_inverse_of_the_inverse_jacobian(sample):
     np.testing.assert_allclose(jacobian.jacobian(p, L) @ jacobian.inverse_jacobian(p, L), np.eye(3), atol=1e-8)
 
 
+@given(workspace_points(margin=1e-2))
+def test_generated_matrices_equal_the_checked_programs_entry_by_entry(sample):
+    """The generated J^-1 and J (eq. 5, printed as matrices) and the checked programs the runtime calls (printed as
+    steps, and proved equal to eq. 5: claim eq5-checked) are two printings of one derivation: equal entry by entry,
+    which neither the singular values nor the determinant see of a transposed or negated matrix."""
+    p, rho, L = sample
+    np.testing.assert_allclose(gj.inverse_jacobian(*p, *rho), jacobian.inverse_jacobian(p, L), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(gj.jacobian(*p, *rho), jacobian.jacobian(p, L), rtol=1e-10, atol=1e-10 * np.abs(jacobian.jacobian(p, L)).max())
+
+
 @given(workspace_points())
 def test_determinant_formula_matches_numpy(sample):
     p, rho, L = sample

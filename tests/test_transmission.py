@@ -97,6 +97,22 @@ def test_kernel_matches_svd_in_w0(sample):
     _assert_agrees_with_svd(p, rho)
 
 
+@given(workspace_points(margin=1e-2, L=1.0))
+def test_the_generated_stages_compose_to_the_factors_as_their_module_says(sample):
+    """generated/transmission.py's staged functions (row scales, split, invariants, roots, factors), composed as its
+    docstring shows, give the singular values of J away from the singularities, where no repair is needed."""
+    from orthoglide_sym.generated import transmission as gt
+
+    p, rho, _ = sample
+    ux, uy, uz = gt.row_scales(*p, *rho)
+    d = gj.inverse_jacobian_det(*p, *rho)
+    c1, *split = gt.gram_split(*p, ux, uy, uz)
+    sigma1, sigma2 = gt.largest_roots(c1, *gt.deviator_invariants(*split), d**2)
+    assume(sigma1 < 1e3 * sigma2)
+    factors = np.array(gt.transmission_factors_from_roots(sigma1, sigma2, d**2), dtype=float)
+    np.testing.assert_allclose(np.sort(factors), _svd(p, rho), rtol=1e-9)
+
+
 @given(near_parallel_points())
 def test_kernel_matches_svd_near_the_parallel_singularity(sample):
     _assert_agrees_with_svd(*sample)
