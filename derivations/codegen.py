@@ -5,10 +5,12 @@ the derivation (with its equation number), then `# Intermediate terms (n)` holdi
 common subexpressions, then `# Output terms`.
 
 The arb backend is for proofs: every number is printed exactly (a rational p/q becomes
-flint.arb(p)/q, sqrt(2) becomes flint.arb(2).sqrt()), a float in an expression is refused, and so is a
-Piecewise (a branch taken on a ball comparison would not be rigorous). The functions it prints take
-arb balls, or arb power series (flint.arb_series, for derivatives) where they use only the field
-operations, integer powers and square roots; a matrix output is returned as a tuple of rows.
+flint.arb(p)/q, sqrt(2) becomes flint.arb(2).sqrt(), x^(p/2^k) k nested square roots), a float
+in an expression is refused, and so is a Piecewise (a branch taken on a ball comparison would not
+be rigorous). Integer powers are printed as products (python-flint's ** of a ball centred at 0 is
+not finite). The functions it prints take arb balls, or arb power series (flint.arb_series, for
+derivatives) where they use only the field operations, integer powers and square roots, or any
+other number type with those operations; a matrix output is returned as a tuple of rows.
 """
 
 from __future__ import annotations
@@ -17,7 +19,6 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
-from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import MpmathPrinter, PythonCodePrinter
 
 Output = sp.Expr | tuple[sp.Expr, ...] | sp.MatrixBase
@@ -86,17 +87,13 @@ class _Arb(PythonCodePrinter):
 
     def _print_Pow(self, expr: sp.Pow, rational: bool = False) -> str:
         base, exponent = expr.as_base_exp()
-        b = self.parenthesize(base, PRECEDENCE["Pow"]) if not base.is_Number else f"flint.arb({self._print(base)})"
-        if exponent.is_Integer:
-            if exponent == -1:
-                return f"1/{b}"
-            return f"{b}**{exponent.p}" if exponent > 0 else f"1/{b}**{-exponent.p}"
-        if exponent.is_Rational and exponent.q == 2:
-            root = f"{b}.sqrt()"
-            power = abs(exponent.p)
-            body = root if power == 1 else f"{root}**{power}"
+        b = f"flint.arb({self._print(base)})" if base.is_Number else self._print(base) if base.is_Atom else f"({self._print(base)})"
+        if exponent.is_Rational and exponent.q & (exponent.q - 1) == 0:  # p/2^k: k nested square roots
+            for _ in range(exponent.q.bit_length() - 1):
+                b = f"{b}.sqrt()"
+            body = _product(b, abs(exponent.p))
             return body if exponent > 0 else f"1/{body}"
-        raise ValueError(f"the arb backend prints integer and half-integer powers only, got {expr}")
+        raise ValueError(f"the arb backend prints integer and half-integer (dyadic) powers only, got {expr}")
 
     def _print_Abs(self, expr: sp.Expr) -> str:
         return f"abs({self._print(expr.args[0])})"
@@ -124,6 +121,11 @@ class _Arb(PythonCodePrinter):
     for _name in _methods:
         locals()[f"_print_{_name}"] = _print_Function
     del _name
+
+
+def _product(b: str, k: int) -> str:
+    """b**k as a product: python-flint's ** of a ball centred at 0 is not finite, x*x is (and encloses x^2)."""
+    return b if k == 1 else "(" + "*".join([b] * k) + ")"
 
 
 def _printer(backend: str):

@@ -6,6 +6,8 @@ first certificate asked for does (FlintMissingError otherwise).
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from fractions import Fraction
 from typing import Any
 
@@ -40,20 +42,43 @@ def bounds(x: Any) -> tuple[Fraction, Fraction]:
     return mid - rad, mid + rad
 
 
-def decimal(value: Fraction, upward: bool) -> str:
-    """value rounded outward (down or up) to DECIMALS decimals."""
-    scaled = value * 10**DECIMALS
+def decimal(value: Fraction, upward: bool, places: int = DECIMALS) -> str:
+    """value rounded outward (down or up) to `places` decimals."""
+    scaled = value * 10**places
     n = -((-scaled.numerator) // scaled.denominator) if upward else scaled.numerator // scaled.denominator
     sign, n = ("-" if n < 0 else ""), abs(n)
-    whole, frac = divmod(n, 10**DECIMALS)
-    return f"{sign}{whole}.{frac:0{DECIMALS}d}"
+    whole, frac = divmod(n, 10**places)
+    return f"{sign}{whole}.{frac:0{places}d}"
+
+
+@contextmanager
+def precision(bits: int) -> Iterator[None]:
+    """Run the block with python-flint's working precision set to `bits` (restored afterwards)."""
+    flint = load_flint()
+    old = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        yield
+    finally:
+        flint.ctx.prec = old
+
+
+def exact_ball(value: Fraction) -> Any:
+    """The ball of the rational value: exact when it is dyadic and fits the precision, else a tight ball around it."""
+    flint = load_flint()
+    return flint.arb(flint.fmpq(value.numerator, value.denominator))
 
 
 def ball(lo: Fraction, hi: Fraction) -> Any:
     """A ball containing the interval [lo, hi]."""
     flint = load_flint()
     mid, rad = (lo + hi) / 2, (hi - lo) / 2
-    return flint.arb(flint.fmpq(mid.numerator, mid.denominator)) + flint.arb(0, flint.arb(flint.fmpq(rad.numerator, rad.denominator)))
+    return exact_ball(mid) + flint.arb(0, exact_ball(rad)) if rad else exact_ball(mid)
+
+
+def fraction(x: Any) -> Fraction:
+    """The exact value of a ball's midpoint (a dyadic rational)."""
+    return _fraction(x.mid())
 
 
 def square(x: Any) -> Any:
