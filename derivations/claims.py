@@ -19,7 +19,8 @@ ERRATUM = "erratum"
 DOMAIN_RESTRICTED = "domain-restricted"
 NOT_REPRODUCED = "not-reproduced"
 PENDING = "pending"
-VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING)
+UNDECIDED = "undecided"  # a certificate proved part of the statement and left the rest neither proved nor refuted
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, UNDECIDED)
 METHODS = ("symbolic", "numeric", "certified")
 
 NUMERIC_DIGITS = 50
@@ -52,6 +53,8 @@ class Claim:
             raise ValueError(f"{self.id}: an erratum needs its corrected form")
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
+        if self.verdict == UNDECIDED and not self.domain:
+            raise ValueError(f"{self.id}: an undecided claim needs the domain where it is proved")
 
     def as_dict(self) -> dict[str, str | None]:
         return asdict(self)
@@ -178,16 +181,20 @@ def verdict_from(
     evidence: str,
     holds_on: str | None = None,
     corrected: str | None = None,
+    proved_on: str | None = None,
 ) -> Claim:
     """Claim for a statement checked by a computation done by the caller.
 
     `holds` is that computation's outcome for the statement as printed. When it does
     not hold but does on a smaller domain `holds_on`, the verdict is domain-restricted;
-    when it does not hold and `corrected` gives the true statement, an erratum;
-    otherwise not-reproduced.
+    when a certificate proved it on `proved_on` and left the rest undecided (neither
+    proved nor refuted), undecided; when it does not hold and `corrected` gives the
+    true statement, an erratum; otherwise not-reproduced.
     """
     if holds:
         verdict = CONFIRMED
+    elif proved_on:
+        verdict = UNDECIDED
     elif holds_on:
         verdict = DOMAIN_RESTRICTED
     elif corrected:
@@ -204,7 +211,7 @@ def verdict_from(
         verdict=verdict,
         evidence=evidence,
         corrected=None if holds else corrected,
-        domain=None if holds else holds_on,
+        domain=None if holds else proved_on or holds_on,
         paper_latex=latex(paper),
         derived_latex=latex(derived),
     )

@@ -107,13 +107,30 @@ def joint_pose() -> tuple[sp.Expr, tuple[sp.Expr, ...]]:
     _require(_zero(t_form - t_short), "t = -(1 + sqrt(margin))/(2 sigma)")
     p = tuple(e.subs(printed.t, t_short).subs(UNIT).subs(sp.sqrt(margin.subs(UNIT)), root_symbol) for e in kinematics.direct_kinematics_in_t())
     _require(all(root_symbol in e.free_symbols for e in p), "p(rho) written in s = sqrt(margin)")
-    return margin.subs(UNIT), p
+    # the margin as 1 - G, G = (sum rho^2 - 4)(sum rho^-2) the region R_L of eq. (4): a product, no cancellation in balls
+    factored = sp.Add(1, -sp.Mul(sum(v**2 for v in RHO) - 4, sum(1 / v**2 for v in RHO), evaluate=False), evaluate=False)
+    _require(_zero(factored - margin.subs(UNIT)), "margin = 1 - (sum rho^2 - 4)(sum rho^-2)")
+    return factored, p
 
 
 @cache
 def point_pose() -> tuple[sp.Expr, ...]:
     """rho(p) on the branch s = +1 of eq. (3)."""
     return tuple(kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(UNIT))
+
+
+@cache
+def point_gram_structure() -> tuple[sp.Matrix, sp.Matrix]:
+    """(M, N) at the tool point p: the same forms with K_ij = bar_i . bar_j expanded at rho = rho(p) of (3),
+    p_k^2 - p_i w_i - p_j w_j (fewer operations on p than through rho; the same values, checked)."""
+    rho = point_pose()
+    K = sp.Matrix(3, 3, lambda i, j: sp.expand(bar(i).dot(bar(j)).subs(dict(zip(RHO, rho)))))
+    _require(all(_zero(a - b.subs(dict(zip(RHO, rho)))) for a, b in zip(K, bar_gram())), "K at p = K(rho(p))")
+    w = tuple(_at_point(v) for v in axial_parts())
+    M = sp.Matrix(3, 3, lambda i, j: sp.expand(K[i, j] / (w[i] * w[j])))  # expanded: p_i w_i / (w_i w_j) = p_i / w_j
+    adjugate, det = K.adjugate().applyfunc(sp.expand), sp.expand(K.det())
+    N = sp.Matrix(3, 3, lambda i, j: w[i] * w[j] * adjugate[i, j] / det)
+    return M, N
 
 
 def _at_joints(expr: sp.Expr) -> sp.Expr:
@@ -157,6 +174,14 @@ def strategy_cubes() -> dict[str, tuple[sp.Expr, sp.Expr]]:
     }
 
 
+def _signed(expr: sp.Expr) -> sp.Expr:
+    """expr with each |a| replaced by a or -a, the sign it has at r = 1/5: power series have no abs().
+
+    Valid where the signs do not change; certify checks it where it uses the result (a wrong sign
+    makes the value negative, never the largest of the point's singular values)."""
+    return expr.replace(sp.Abs, lambda a: a if sp.N(a.subs(r, sp.Rational(1, 5))) > 0 else -a)
+
+
 # --------------------------------------------------------------------------- claims and code
 
 
@@ -171,6 +196,7 @@ def _f(name: str, args: tuple[sp.Symbol, ...], outputs, doc: str, names: tuple[s
 
 def module() -> Module:
     M, N = gram_structure()
+    M_p, N_p = point_gram_structure()
     margin, p_of_rho = joint_pose()
     w = axial_parts()
     det = jacobian.inverse_jacobian_det()
@@ -180,7 +206,7 @@ def module() -> Module:
     chi_of_rho = jacobian.qaxis_chi_of_rho().subs(jacobian.r, rho).subs(UNIT)
     chi_of_p = jacobian.qaxis_parametrisation()[0].subs(UNIT).subs(jacobian.q, q)
     lim = gi.symmetric_limits()
-    largest = {kind: gi._largest(kind) for kind in ("S", "R", "Q")}  # the choice the constants of (27) rest on
+    largest = {kind: _signed(gi._largest(kind)) for kind in ("S", "R", "Q")}  # the choice the constants of (27) rest on
     threshold_p = jacobian.qaxis_parametrisation()[1].subs(UNIT).subs(chi, (mu - 1) / 2)
     functions = [
         # joint coordinates (eq. 4, mode m = -1)
@@ -197,8 +223,8 @@ def module() -> Module:
         # Cartesian coordinates (eq. 3, branch s = +1)
         _f("axial_squares_from_point", point, tuple(sp.expand((rho_of_p[i] - P[i]) ** 2) for i in range(3)),
            "(rho_i - p_i)^2 = 1 - p_j^2 - p_k^2 of eq. (3), L = 1: positive off the serial singularities.", pn),
-        _f("gram_from_point", point, M.applyfunc(_at_point), "M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).", pn),
-        _f("inverse_gram_from_point", point, N.applyfunc(_at_point), "N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).", pn),
+        _f("gram_from_point", point, M_p, "M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).", pn),
+        _f("inverse_gram_from_point", point, N_p, "N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).", pn),
         _f("inverse_jacobian_det_from_point", point, _at_point(det), "det J^-1 (eq. 6) at the tool point p (eq. 3, s = +1, L = 1).", pn),
         # Q-axis: the vertex spectra in closed form
         _f("qaxis_singular_values_from_rho", (rho,), tuple(v.subs(chi, chi_of_rho) for v in qaxis_singular_values()),
@@ -211,7 +237,8 @@ def module() -> Module:
         functions.append(_f(f"{kind.lower()}_point_singular_values", (r,), values,
                             f"Singular values of J^-1 at the {kind}- point whose x joint is at the limit r (Section 5.1), L = 1.", ("r",)))
         functions.append(_f(f"{kind.lower()}_point_largest_singular_value", (r,), largest[kind],
-                            f"The largest of {kind.lower()}_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).", ("r",)))
+                            f"The largest of {kind.lower()}_point_singular_values(r), chosen and signed at r = 1/5 (certify checks\n"
+                            "both where it uses it).", ("r",)))
     functions += [
         _f("r_point_other_joint", (r,), cp.other_joint_of_limit("R"), "The third joint value rho_2 of the R- point, eq. (20), L = 1.", ("r",)),
         _f("s_point_other_joint", (r,), cp.other_joint_of_limit("S"), "The other two joint values rho_2 of the S- point, eq. (24), L = 1.", ("r",)),

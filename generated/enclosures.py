@@ -12,16 +12,13 @@ def assembly_margin(rx, ry, rz):
     """(B^2 - 4AC)/B^2 of eq. (4), L = 1: positive inside the region R_L, 0 on the parallel singularity.
     The functions of joint values below take s = sqrt(assembly_margin(rx, ry, rz)) as their last argument.
     """
-    # Intermediate terms (6)
+    # Intermediate terms (3)
     _x0 = (rx*rx)
-    _x1 = 1/_x0
-    _x2 = (ry*ry)
-    _x3 = 1/_x2
-    _x4 = (rz*rz)
-    _x5 = 1/_x4
+    _x1 = (ry*ry)
+    _x2 = (rz*rz)
 
     # Output terms
-    return -_x0*_x3 - _x0*_x5 - _x1*_x2 - _x1*_x4 + 4*_x1 - _x2*_x5 - _x3*_x4 + 4*_x3 + 4*_x5 - 2
+    return -(1/_x2 + 1/_x1 + 1/_x0)*(_x0 + _x1 + _x2 - 4) + 1
 
 
 def direct_kinematics(rx, ry, rz, s):
@@ -152,75 +149,94 @@ def axial_squares_from_point(px, py, pz):
 def gram_from_point(px, py, pz):
     """M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).
     """
-    # Intermediate terms (18)
+    # Intermediate terms (13)
     _x0 = (py*py)
-    _x1 = (pz*pz) - 1
-    _x2 = _x0 + _x1
-    _x3 = (px*px)
-    _x4 = _x1 + _x3
-    _x5 = (-_x4).sqrt()
-    _x6 = 1/_x5
-    _x7 = (-_x2).sqrt()
-    _x8 = 1/_x7
-    _x9 = (flint.arb(1)/2)*((_x5 + py)*(_x5 + py))
-    _x10 = (flint.arb(1)/2)*((_x7 + px)*(_x7 + px)) - 1
-    _x11 = -_x6*_x8*(_x10 + _x9)
-    _x12 = _x0 + _x3 - 1
-    _x13 = (-_x12).sqrt()
-    _x14 = 1/_x13
-    _x15 = (flint.arb(1)/2)*((_x13 + pz)*(_x13 + pz))
-    _x16 = -_x14*_x8*(_x10 + _x15)
-    _x17 = -_x14*_x6*(_x15 + _x9 - 1)
+    _x1 = (pz*pz)
+    _x2 = _x1 - 1
+    _x3 = _x0 + _x2
+    _x4 = (px*px)
+    _x5 = _x2 + _x4
+    _x6 = 1/(-_x5).sqrt()
+    _x7 = 1/(-_x3).sqrt()
+    _x8 = _x1*_x6*_x7 - _x6*px - _x7*py
+    _x9 = _x0 + _x4 - 1
+    _x10 = 1/(-_x9).sqrt()
+    _x11 = _x0*_x10*_x7 - _x10*px - _x7*pz
+    _x12 = _x10*_x4*_x6 - _x10*py - _x6*pz
 
     # Output terms
     return (
-        (-1/_x2, _x11, _x16),
-        (_x11, -1/_x4, _x17),
-        (_x16, _x17, -1/_x12),
+        (-1/_x3, _x8, _x11),
+        (_x8, -1/_x5, _x12),
+        (_x11, _x12, -1/_x9),
     )
 
 
 def inverse_gram_from_point(px, py, pz):
     """N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).
     """
-    # Intermediate terms (31)
+    # Intermediate terms (55)
     _x0 = (py*py)
-    _x1 = (pz*pz) - 1
-    _x2 = _x0 + _x1
-    _x3 = (px*px)
-    _x4 = _x1 + _x3
-    _x5 = (-_x4).sqrt()
-    _x6 = _x5 + py
-    _x7 = (_x6*_x6)
-    _x8 = _x0 + _x3 - 1
-    _x9 = (-_x8).sqrt()
-    _x10 = _x9 + pz
-    _x11 = (_x10*_x10)
-    _x12 = _x11*_x7
-    _x13 = (flint.arb(1)/4)*(_x10*_x10*_x10*_x10)
-    _x14 = -_x11 + _x13
-    _x15 = (flint.arb(1)/4)*(_x6*_x6*_x6*_x6)
-    _x16 = _x15 - _x7
-    _x17 = (-_x2).sqrt()
-    _x18 = _x17 + px
-    _x19 = (_x18*_x18)
-    _x20 = _x19*_x7
-    _x21 = _x11*_x19
-    _x22 = (flint.arb(1)/4)*(_x18*_x18*_x18*_x18)
-    _x23 = (flint.arb(1)/2)*_x20
-    _x24 = 1/(_x11*_x15 + _x11*_x22 + _x11*_x23 - _x12 + _x13*_x19 + _x13*_x7 + _x15*_x19 - _x20 - _x21 + _x22*_x7)
-    _x25 = (flint.arb(1)/4)*_x12 + (flint.arb(1)/4)*_x20 + (flint.arb(1)/4)*_x21
-    _x26 = _x17*_x24
-    _x27 = -_x26*_x5*(_x14 + _x25)
-    _x28 = -_x26*_x9*(_x16 + _x25)
-    _x29 = -_x19 + _x22
-    _x30 = -_x24*_x5*_x9*(_x25 + _x29)
+    _x1 = (pz*pz)
+    _x2 = _x1 - 1
+    _x3 = _x0 + _x2
+    _x4 = (px*px*px*px)
+    _x5 = -_x0
+    _x6 = -_x1
+    _x7 = 2*_x0
+    _x8 = (px*px)
+    _x9 = 2*_x8
+    _x10 = _x2 + _x8
+    _x11 = (-_x10).sqrt()
+    _x12 = _x11*py
+    _x13 = _x12*_x9
+    _x14 = _x0 + _x8 - 1
+    _x15 = (-_x14).sqrt()
+    _x16 = _x15*pz
+    _x17 = _x0*_x8
+    _x18 = _x1*_x8
+    _x19 = _x17 + _x18
+    _x20 = _x12*_x16
+    _x21 = 1 - 2*_x20
+    _x22 = (-_x3).sqrt()
+    _x23 = _x22*px
+    _x24 = _x16*_x23
+    _x25 = -2*_x24
+    _x26 = _x12*_x23
+    _x27 = -2*_x26
+    _x28 = (py*py*py*py)
+    _x29 = (pz*pz*pz*pz)
+    _x30 = 2*_x1
+    _x31 = 4*_x17
+    _x32 = 4*_x18
+    _x33 = _x0*_x1
+    _x34 = 4*_x33
+    _x35 = _x11*(py*py*py)
+    _x36 = 2*_x23
+    _x37 = _x15*(pz*pz*pz)
+    _x38 = _x22*(px*px*px)
+    _x39 = 2*_x12
+    _x40 = 2*_x16
+    _x41 = 1/(_x12*_x32 + _x13*_x16 - 4*_x16*_x26 + _x16*_x31 + _x21 + _x23*_x34 + _x24*_x7 + _x25 + _x26*_x30 + _x27 - _x28*_x30 - _x28*_x9 + _x28 - _x29*_x7 - _x29*_x9 + _x29 - _x30*_x4 - _x30 + _x31 + _x32 + _x33*_x9 + _x34 + _x35*_x36 + _x35*_x40 + _x36*_x37 + _x37*_x39 + _x38*_x39 + _x38*_x40 - _x4*_x7 + _x4 - _x7 - _x9)
+    _x42 = _x18 + _x33
+    _x43 = -_x26
+    _x44 = -_x24
+    _x45 = -_x20
+    _x46 = -_x23 + _x38 + _x43 + _x44 + _x45
+    _x47 = -_x12 + _x35
+    _x48 = _x22*_x41
+    _x49 = -_x11*_x48*(_x0*_x16 + _x16*_x8 - _x17 + _x42 + _x46 + _x47)
+    _x50 = _x17 + _x33
+    _x51 = -_x16 + _x37
+    _x52 = -_x15*_x48*(_x1*_x12 + _x12*_x8 - _x18 + _x46 + _x50 + _x51)
+    _x53 = 1 - _x8
+    _x54 = -_x11*_x15*_x41*(_x0*_x23 + _x1*_x23 + _x19 - _x33 + _x43 + _x44 + _x45 + _x47 + _x51)
 
     # Output terms
     return (
-        (-_x2*_x24*((flint.arb(1)/2)*_x12 + _x14 + _x16), _x27, _x28),
-        (_x27, -_x24*_x4*(_x14 + (flint.arb(1)/2)*_x21 + _x29), _x30),
-        (_x28, _x30, -_x24*_x8*(_x16 + _x23 + _x29)),
+        (-_x3*_x41*(_x1*_x7 + _x13 + _x16*_x9 + _x19 + _x21 - _x4 + _x5 + _x6), _x49, _x52),
+        (_x49, -_x10*_x41*(_x1*_x9 + _x16*_x7 + _x23*_x7 + _x25 - _x28 + _x50 + _x53 + _x6), _x54),
+        (_x52, _x54, -_x14*_x41*(_x0*_x9 + _x12*_x30 + _x23*_x30 + _x27 - _x29 + _x42 + _x5 + _x53)),
     )
 
 
@@ -292,7 +308,8 @@ def s_point_singular_values(r):
 
 
 def s_point_largest_singular_value(r):
-    """The largest of s_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of s_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
     """
     # Intermediate terms (4)
     _x0 = r - 1
@@ -332,7 +349,8 @@ def r_point_singular_values(r):
 
 
 def r_point_largest_singular_value(r):
-    """The largest of r_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of r_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
     """
     # Intermediate terms (9)
     _x0 = r - (2 - (r*r)).sqrt()
@@ -366,13 +384,14 @@ def q_point_singular_values(r):
 
 
 def q_point_largest_singular_value(r):
-    """The largest of q_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of q_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
     """
     # Intermediate terms (1)
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
     # Output terms
-    return abs(2*_x0/(9 - 2*(_x0*_x0)).sqrt() - 1)
+    return -2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1
 
 
 def r_point_other_joint(r):
@@ -454,21 +473,20 @@ def rho_sr_equation(r):
 def rho_rq_equation(r):
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
     """
-    # Intermediate terms (11)
+    # Intermediate terms (10)
     _x0 = (r*r)
     _x1 = r - (3 - 2*_x0).sqrt()
     _x2 = r - (2 - _x0).sqrt()
-    _x3 = (_x2*_x2)
-    _x4 = _x3 - 4
-    _x5 = -_x4
-    _x6 = _x2/_x5.sqrt()
-    _x7 = 1/_x4
-    _x8 = (_x2*_x2*_x2*_x2)/(_x4*_x4)
-    _x9 = (_x2*_x2*_x2)
-    _x10 = 1/(_x5.sqrt()*_x5.sqrt()*_x5.sqrt())
+    _x3 = -_x2
+    _x4 = 4 - (_x2*_x2)
+    _x5 = 1/_x4.sqrt()
+    _x6 = _x3*_x5
+    _x7 = (_x3*_x3)/_x4
+    _x8 = (_x3*_x3*_x3*_x3)/(_x4*_x4)
+    _x9 = (_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt())
 
     # Output terms
-    return (flint.arb(1)/2)*flint.arb(2).sqrt()*((2*_x10*_x9 - _x3*_x7 - _x6*(16*_x10*_x9 - (_x2*_x2*_x2*_x2*_x2*_x2)/(_x4*_x4*_x4) - 4*(_x2*_x2*_x2*_x2*_x2)/(_x5.sqrt()*_x5.sqrt()*_x5.sqrt()*_x5.sqrt()*_x5.sqrt()) + 7*_x3*_x7 - 12*_x6 - 2*_x8 + 12).sqrt() - 2*_x6 - _x8 + 2)/((1 - _x6)*(_x6 + 1))).sqrt() - abs(2*_x1/(9 - 2*(_x1*_x1)).sqrt() - 1)
+    return 2*_x1/(9 - 2*(_x1*_x1)).sqrt() + (flint.arb(1)/2)*flint.arb(2).sqrt()*((_x6*((_x3*_x3*_x3*_x3*_x3*_x3)/(_x4*_x4*_x4) + 4*(_x3*_x3*_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()) + 12*_x6 - 7*_x7 - 2*_x8 - 16*_x9 + 12).sqrt() + 2*_x6 + _x7 - _x8 - 2*_x9 + 2)/((1 - _x6)*(-_x2*_x5 + 1))).sqrt() - 1
 
 
 def strategy1_equation(mu):
@@ -519,7 +537,7 @@ def q_point_smallest_factor(r):
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
     # Output terms
-    return 1/(abs(2*_x0/(9 - 2*(_x0*_x0)).sqrt() - 1))
+    return 1/(-2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1)
 
 
 def prop1_upper_cube(mu):

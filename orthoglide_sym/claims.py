@@ -8,7 +8,7 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
-VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending")
+VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "undecided")
 
 
 @cache

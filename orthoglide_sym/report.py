@@ -114,7 +114,7 @@ body { font-family: sans-serif; margin: 2em; max-width: 110em; }
 table { border-collapse: collapse; margin-bottom: 1.5em; }
 th, td { border: 1px solid #ccc; padding: 0.3em 0.5em; vertical-align: top; font-size: 0.9em; }
 td.formula { max-width: 30em; overflow-x: auto; }
-.confirmed { background: #e5f5e0; } .erratum { background: #fee0d2; } .domain-restricted { background: #fff7bc; }
+.confirmed { background: #e5f5e0; } .erratum { background: #fee0d2; } .domain-restricted { background: #fff7bc; } .undecided { background: #deebf7; }
 .not-reproduced { background: #fcbba1; } .pending { background: #deebf7; }
 figure { display: inline-block; margin: 1em; } figure img { max-width: 45em; }
 """

@@ -91,6 +91,8 @@ def exact(name: str, value: Any) -> Fraction:
     """A finite real as an exact rational: a Fraction, an integer or a finite float (no text)."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Rational, float, np.floating)):
         raise InputError(f"{name} must be a Fraction, an integer or a finite float, got {_show(value)}")
+    if isinstance(value, numbers.Integral):
+        return Fraction(int(value))  # numpy integers too: Fraction keeps their type otherwise
     return Fraction(value) if isinstance(value, numbers.Rational) else Fraction(real(name, value))
 
 

@@ -44,6 +44,10 @@ VALID_CALLS = {
     certify.certify_transmission: dict(kind="prop1", mu_range=(Fraction(6, 10), Fraction(65, 100)), factor=Fraction(1),
                                        max_depth=1, cells=1, progress=None),
     certify.certify_singularity_free: dict(label="box", rho_min=Fraction(1, 2), rho_max=Fraction(11, 10), rho_sum_max=Fraction(3)),
+    certify.extreme: dict(index="transmission", pick="min", lo=-0.1, hi=0.1, coordinates="cartesian", rho_sum_max=None,
+                          width=Fraction(1, 10**6), max_boxes=1),
+    certify.certify_indices: dict(rho_min=0.9, rho_max=1.05, L=1.0, width=Fraction(1, 10**6), max_boxes=1),
+    certify.certify_design: dict(design=design.design(200.0, strategy=3, mu=0.8)),
 }
 CASES = [(f, name) for f, call in VALID_CALLS.items() for name in call]
 

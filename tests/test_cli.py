@@ -20,7 +20,7 @@ def test_verify_json_lists_backbone_claims_with_verdicts(capsys):
     assert code == 0
     record = {c["id"]: c for c in json.loads(out)["claims"]}
     for key in ("eq1", "eq2", "eq3", "eq4", "eq5", "eq6", "eq7", "table1"):
-        assert record[key]["verdict"] in {"confirmed", "erratum", "domain-restricted", "not-reproduced", "pending"}
+        assert record[key]["verdict"] in {"confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "undecided"}
         assert {"id", "section", "paper", "derived", "method", "verdict", "evidence"} <= set(record[key])
     assert record["table1"]["verdict"] == "erratum" and "P3" in record["table1"]["corrected"]
 

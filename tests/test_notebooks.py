@@ -25,5 +25,5 @@ def test_notebook_runs_and_prints_its_sections_verdicts(notebook):
     table = run.stdout[run.stdout.index("\nid ") + 1:].split("\n\n")[0].splitlines()  # orthoglide_sym.claims.table
     assert table[0].split()[:4] == ["id", "section", "verdict", "method"]
     rows = [line.split() for line in table[1:]]
-    verdicts = {"confirmed", "erratum", "domain-restricted", "not-reproduced", "pending"}
+    verdicts = {"confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "undecided"}
     assert len(rows) >= 9 and all(r[1].startswith(section) and r[2] in verdicts for r in rows)

@@ -1,22 +1,28 @@
-"""Proofs by rigorous enclosure: ball arithmetic with python-flint's `arb`.
+"""Proofs by rigorous enclosure: ball arithmetic with python-flint's `arb`, on code generated from the derivations.
 
-Sampled checks find counterexamples and prove nothing; every number here is an `arb` ball
-certified to contain the true value, so a comparison that is True is a proof.
+Sampled checks find counterexamples and prove nothing; every number here is an `arb` ball (or a
+Taylor model built of balls) certified to contain the true value, so a comparison that is True is a
+proof. Every formula evaluated comes from generated/enclosures.py (derivations/enclosures.py); a test
+scans this package for formulas typed by hand.
 
-* Constants (Sections 5.2-5.3): each is the root of the equation it solves, enclosed by the
-  interval Newton operator N(X) = m - f(m)/f'(X) (f' enclosed over X by `arb_series`
-  automatic differentiation): 0 not in f'(X) and N(X) inside X prove a unique root in X,
-  and it lies in N(X). Derived constants are the defining formula evaluated on that ball.
-* Proposition 1 and the Corollary: branch and bound over boxes of (mu, t), p = p_min(mu) +
-  t (p_max(mu) - p_min(mu)), t in [0, 1]^3. A box is certified when M - mu^2 I and
-  mu^-2 I - M, M = J^-1 J^-T, have positive leading principal minors (Sylvester) for every
-  point of the box: the singular values of J^-1, hence the transmission factors (their
-  reciprocals), lie in (mu, 1/mu). The bounds are attained at the vertices Q+ (and Q- for
-  Prop. 1, Q- for the Corollary when mu >= mu*), so boxes touching those vertices cannot be
-  decided strictly; at the smallest size they are tried with the bounds relaxed by a factor
-  (1 - eps) and reported as such, never counted as proofs of the exact statement.
-  The cube, the vertices and the factors are symmetric under permutations of the axes
-  (M(P p) = P M(p) P^T), so only boxes meeting t_x <= t_y <= t_z are processed.
+The engine (each module's docstring says what its primitives prove):
+  boxes     exact rational boxes, and domains: a box, a linear cut, a permutation symmetry
+  taylor    second-order Taylor models over a box (what the generated code computes when fed boxes)
+  matrices  M = J^-1 J^-T and N = J^T J at points and over boxes, Cartesian or joint coordinates:
+            point balls, derivative enclosures (mean-value form in all variables), Taylor models
+  spectra   eigenvalue bounds of ball matrices: Sylvester, Rayleigh quotients, Weyl's inequality
+  definite  positive definiteness of sign (A(x) - s I) over a whole box (Weyl, second order)
+  logic     three-valued outcomes: proved, refuted, undecided
+  optimise  branch and bound for the global extreme of lambda_max over a domain
+The applications:
+  extremes  certified global extremes of the transmission factors, manipulability and condition
+            number over the joint box W_rho (optionally cut) or the Cartesian cube W_p
+  indices   mu_min and mu_max over W_rho (`orthoglide indices --certify`)
+  designs   the designs of Table 3 on their cubes and joint spaces (`orthoglide design --certify`)
+  sections  the switch points of (27), the shortfall of its point formula, the branch conditions
+  constants the named constants of Sections 5.2-5.3, by interval Newton
+  transmission  Proposition 1 and the Corollary, by branch and bound over (mu, t)
+  singularity   parallel and serial singularities of a joint box
 
 L = 1 throughout. python-flint is an optional dependency (extra `certify`): the rest of the
 runtime imports without it.
@@ -26,15 +32,24 @@ from __future__ import annotations
 
 from .balls import FlintMissingError
 from .constants import Enclosure, enclose_constants
+from .designs import StrategyCertificate, certify_design
+from .extremes import CertifiedExtreme, extreme
+from .indices import CertifiedIndices, certify_indices
 from .singularity import SingularityReport, certify_singularity_free, prototype_singularity
 from .transmission import KINDS, MAX_DEPTH, MU_RANGE, BoxReport, certify_transmission
 
 __all__ = [
     "enclose_constants",
+    "extreme",
+    "certify_indices",
+    "certify_design",
     "certify_transmission",
     "certify_singularity_free",
     "prototype_singularity",
     "Enclosure",
+    "CertifiedExtreme",
+    "CertifiedIndices",
+    "StrategyCertificate",
     "BoxReport",
     "SingularityReport",
     "FlintMissingError",

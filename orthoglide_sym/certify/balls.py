@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
+from decimal import ROUND_CEILING, Decimal, localcontext
 from fractions import Fraction
 from typing import Any
 
@@ -51,6 +52,15 @@ def decimal(value: Fraction, upward: bool, places: int = DECIMALS) -> str:
     return f"{sign}{whole}.{frac:0{places}d}"
 
 
+def scientific_up(value: Fraction, digits: int = 2) -> str:
+    """value rounded up to `digits` significant digits, in scientific notation ("3.2E-17"); "0" for 0."""
+    if value == 0:
+        return "0"
+    with localcontext() as ctx:
+        ctx.prec, ctx.rounding = digits, ROUND_CEILING
+        return f"{Decimal(value.numerator) / Decimal(value.denominator):E}"
+
+
 @contextmanager
 def precision(bits: int) -> Iterator[None]:
     """Run the block with python-flint's working precision set to `bits` (restored afterwards)."""
@@ -79,14 +89,3 @@ def ball(lo: Fraction, hi: Fraction) -> Any:
 def fraction(x: Any) -> Fraction:
     """The exact value of a ball's midpoint (a dyadic rational)."""
     return _fraction(x.mid())
-
-
-def square(x: Any) -> Any:
-    """x^2; for a ball, clipped at 0 (x * x of a ball around 0 is not)."""
-    y = x * x
-    return y.nonnegative_part() if isinstance(y, load_flint().arb) else y
-
-
-def constant_term(x: Any) -> Any:
-    """The ball of x, or the constant coefficient of a power series."""
-    return x if isinstance(x, load_flint().arb) else x.coeffs()[0]

@@ -23,6 +23,13 @@ from typing import Any
 from .balls import ball
 
 Interval = tuple[Fraction, Fraction]
+DIMENSION = 3  # the Orthoglide's axes x, y, z
+ISOTROPIC_JOINTS = (Fraction(1),) * DIMENSION  # rho = (L, L, L), L = 1: the isotropic point of Section 3.1
+
+
+def cube(lo: Fraction, hi: Fraction) -> Box:
+    """The box [lo, hi]^3."""
+    return Box(((lo, hi),) * DIMENSION)
 
 
 @dataclass(frozen=True)
@@ -143,6 +150,18 @@ class Domain:
                 if x > hi:
                     return False
         return True
+
+    def contract(self, box: Box) -> Box:
+        """The smallest box holding box ∩ cut: each coordinate of the cut is at most limit - the others' lower ends."""
+        cut = self.cut
+        if cut is None or self.inside_cut(box):
+            return box
+        low = cut.low(box)
+        bounds = list(box.bounds)
+        for k in cut.axes:
+            lo, hi = bounds[k]
+            bounds[k] = (lo, max(lo, min(hi, cut.limit - (low - lo))))
+        return Box(tuple(bounds))
 
     def inside_cut(self, box: Box) -> bool:
         """Is the whole box on the feasible side of the cut?"""

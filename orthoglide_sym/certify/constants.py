@@ -8,26 +8,29 @@ from fractions import Fraction
 from typing import Any
 
 from ..generated import global_indices as _gi
-from .balls import bounds, decimal, load_flint
-from .formulas import q_largest, q_minus_bound, q_plus_bound, r_largest, r_minus_bound, s_largest, strategy1_excess
+from .balls import DECIMALS, bounds, decimal, load_flint
+from .matrices import generated
 
 PREC = 256  # bits for the constants (77 digits)
 NEWTON_RADIUS = "1e-6"  # uniqueness is proved in [c - 1e-6, c + 1e-6] around the stored value c
 WIDTH_GOAL = Fraction(1, 10**45)
 
-# name -> (function whose root it is, equation) for the roots; derived: name -> (root name, formula, text)
-ROOTS: dict[str, tuple[Callable[[Any], Any], str]] = {
-    "mu_star": (lambda m: q_minus_bound(m) - r_minus_bound(m), "Q- bound (36b) = R- bound (36b)"),
-    "rho_SR": (lambda r: s_largest(r) - r_largest(r), "largest singular value at S- (26) = at R- (22)"),
-    "rho_RQ": (lambda r: r_largest(r) - q_largest(r), "largest singular value at R- (22) = 1 + 2chi at Q- (7)"),
-    "mu_strategy1_singular": (strategy1_excess, "1 + p(Q+) = sqrt(3/2), chi(Q+) = (mu - 1)/2"),
+# name -> (generated function whose root it is, equation); derived: name -> (root name, generated formula, text)
+ROOTS: dict[str, tuple[str, str]] = {
+    "mu_star": ("mu_star_equation", "Q- bound (36b) = R- bound (36b)"),
+    "rho_SR": ("rho_sr_equation", "largest singular value at S- (26) = at R- (22)"),
+    "rho_RQ": ("rho_rq_equation", "largest singular value at R- (22) = 1 + 2chi at Q- (7)"),
+    "mu_strategy1_singular": ("strategy1_equation", "1 + p(Q+) = sqrt(3/2), chi(Q+) = (mu - 1)/2"),
 }
-DERIVED: dict[str, tuple[str, Callable[[Any], Any], str]] = {
-    "mu_min_at_rho_SR": ("rho_SR", lambda r: 1 / s_largest(r), "1/(largest singular value at S-) at rho_SR"),
-    "mu_min_at_rho_RQ": ("rho_RQ", lambda r: 1 / r_largest(r), "1/(largest singular value at R-) at rho_RQ"),
-    "rho_min_at_mu_star": ("mu_star", r_minus_bound, "R- bound (36b) at mu*"),
-    "rho_max_at_mu_star": ("mu_star", q_plus_bound, "Q+ bound (36a) at mu*"),
+DERIVED: dict[str, tuple[str, str, str]] = {
+    "mu_min_at_rho_SR": ("rho_SR", "s_point_smallest_factor", "1/(largest singular value at S-) at rho_SR"),
+    "mu_min_at_rho_RQ": ("rho_RQ", "r_point_smallest_factor", "1/(largest singular value at R-) at rho_RQ"),
+    "rho_min_at_mu_star": ("mu_star", "symmetric_rho_min_r", "R- bound (36b) at mu*"),
+    "rho_max_at_mu_star": ("mu_star", "symmetric_rho_max", "Q+ bound (36a) at mu*"),
 }
+# the equations of rho_SR and rho_RQ compare the largest singular values at two points: at each root, that value
+# (generated *_point_largest_singular_value) is checked to be the largest of the point's three
+LARGEST_AT = {"rho_SR": ("s", "r"), "rho_RQ": ("r", "q")}
 
 
 @dataclass(frozen=True)
@@ -67,25 +70,32 @@ def _newton(f: Callable[[Any], Any], center: str) -> tuple[Any, str]:
     raise ArithmeticError("interval Newton did not reach the width goal")
 
 
+def _largest_checked(root: str, r: Any) -> None:
+    """At the enclosure r of rho_SR or rho_RQ, each point's chosen singular value is certainly its largest."""
+    g = generated()
+    for kind in LARGEST_AT[root]:
+        chosen = getattr(g, f"{kind}_point_largest_singular_value")(r)
+        values = getattr(g, f"{kind}_point_singular_values")(r)
+        if sum(not v < chosen for v in values) != 1:
+            raise ArithmeticError(f"the largest singular value at {kind.upper()}- is not the one chosen, at {root}")
+
+
 def enclose_constants() -> dict[str, Enclosure]:
     """Certified enclosures of the named constants, keyed as in `orthoglide constants`."""
     flint = load_flint()
+    g = generated()
     old = flint.ctx.prec
     flint.ctx.prec = PREC
     try:
         balls, methods = {}, {}
-        for name, (f, equation) in ROOTS.items():
-            balls[name], how = _newton(f, getattr(_gi, name))
-            methods[name] = f"unique root of {equation}; {how}"
-        for name, (root, f, formula) in DERIVED.items():
-            balls[name] = f(balls[root])
-            methods[name] = f"{formula}, evaluated on the enclosure of {root}"
-        # the largest singular value at R- is the symmetric-block one: |1 + t| < it at rho_SR, rho_RQ
-        for root in ("rho_SR", "rho_RQ"):
-            r = balls[root]
-            a = (r - (2 - r * r).sqrt()) / 2
-            if not abs(1 + a / (1 - a * a).sqrt()) < r_largest(r):
-                raise ArithmeticError(f"|1 + t| is not below the symmetric-block singular value at {root}")
+        for name, (function, equation) in ROOTS.items():
+            balls[name], how = _newton(getattr(g, function), getattr(_gi, name))
+            methods[name] = f"unique root of {equation} (generated {function}); {how}"
+        for name, (root, function, formula) in DERIVED.items():
+            balls[name] = getattr(g, function)(balls[root])
+            methods[name] = f"{formula} (generated {function}), evaluated on the enclosure of {root}"
+        for root in LARGEST_AT:
+            _largest_checked(root, balls[root])
         out = {}
         for name in _gi.CONSTANTS:
             lo, hi = bounds(balls[name])
@@ -94,3 +104,6 @@ def enclose_constants() -> dict[str, Enclosure]:
         return out
     finally:
         flint.ctx.prec = old
+
+
+__all__ = ["DECIMALS", "Enclosure", "enclose_constants"]

@@ -34,7 +34,8 @@ from functools import cache
 from typing import Any
 
 from .balls import exact_ball, load_flint
-from .boxes import Box
+from .boxes import Box, cube
+from .intervals import Interval, intervals
 from .spectra import frobenius
 from .taylor import Taylor, Undefined, variables
 
@@ -59,9 +60,9 @@ def inverse_cartesian(p: Sequence[Any]) -> Sequence[Sequence[Any]]:
     return generated().inverse_gram_from_point(*p)  # type: ignore[no-any-return]
 
 
-def _root(margin: Any) -> Any:
+def root_of_margin(margin: Any) -> Any:
     """s = sqrt(margin) of eq. (4); raises Undefined where the margin may be <= 0 (outside R_L, or too wide)."""
-    if isinstance(margin, Taylor):
+    if isinstance(margin, (Taylor, Interval)):
         return margin.sqrt()
     constant = margin.coeffs()[0] if isinstance(margin, load_flint().arb_series) else margin
     if not constant > 0:
@@ -71,7 +72,15 @@ def _root(margin: Any) -> Any:
 
 def _joint(name: str, rho: Sequence[Any]) -> Any:
     g = generated()
-    return getattr(g, name)(*rho, _root(g.assembly_margin(*rho)))
+    return getattr(g, name)(*rho, root_of_margin(g.assembly_margin(*rho)))
+
+
+def inside_cylinders(lo: Fraction, hi: Fraction) -> bool:
+    """Is the cube [lo, hi]^3 inside the cylinders C_L of eq. (3), off the serial singularities: (rho_i - p_i)^2 > 0 everywhere?
+    The squares (generated axial_squares_from_point, 1 - p_j^2 - p_k^2) are concave, so smallest at the corners."""
+    g = generated()
+    corners = cube(lo, hi).corners()
+    return all(all(v > 0 for v in g.axial_squares_from_point(*(exact_ball(c) for c in corner))) for corner in corners)
 
 
 def assembly_margin_at(rho: Sequence[Fraction]) -> Any:
@@ -85,9 +94,9 @@ def assembly_margin_over(box: Box, reciprocal: bool = False) -> Any:
         x = variables(box.centre(), box.half_widths())
         m = generated().assembly_margin(*([1 / v for v in x] if reciprocal else x))
         return m.enclosure() if isinstance(m, Taylor) else m
-    except Undefined:  # the box is too wide for the Taylor model: plain balls
-        balls = box.balls()
-        return generated().assembly_margin(*([1 / v for v in balls] if reciprocal else balls))
+    except Undefined:  # the box is too wide for the Taylor model: intervals
+        x = intervals(box.bounds)
+        return generated().assembly_margin(*([1 / v for v in x] if reciprocal else x)).ball()
 
 
 JOINT_FUNCTIONS = {"M": "gram_from_joints", "N": "inverse_gram_from_joints", "w": "inverse_jacobian_det_from_joints", "K": ""}
@@ -179,7 +188,7 @@ def condition_cartesian(p: Sequence[Any]) -> Sequence[Sequence[Any]]:
 def condition_joint(rho: Sequence[Any]) -> Sequence[Sequence[Any]]:
     """M (x) N at the joint values rho (s = sqrt(margin) shared)."""
     g = generated()
-    s = _root(g.assembly_margin(*rho))
+    s = root_of_margin(g.assembly_margin(*rho))
     return kronecker(g.gram_from_joints(*rho, s), g.inverse_gram_from_joints(*rho, s))
 
 

@@ -173,7 +173,7 @@ class Taylor:
         if not isinstance(k, int):
             return NotImplemented
         if k < 0:
-            return (self ** (-k)).inverse()
+            return self.__pow__(-k).inverse()
         if k == 0:
             return self._constant(1)
         out = self

@@ -10,9 +10,9 @@ from typing import Any
 
 from ..errors import InputError
 from ..validate import callback, exact, integer, one_of
-from .balls import ball, constant_term, load_flint, square
+from . import matrices as mx
+from .balls import ball, load_flint
 from .constants import enclose_constants
-from .formulas import q_minus_bound, q_plus_bound, r_minus_bound
 
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
 KINDS = ("prop1", "corollary")
@@ -23,44 +23,32 @@ MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work 
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
 
 
-def _p_of_chi(c: Any) -> Any:
-    """Q-axis coordinate of the point with parameter chi, p = -chi/sqrt(1 + 2chi^2) (Section 3.2)."""
-    return -c / (1 + 2 * square(c)).sqrt()
-
-
 def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
-    """(p_min, p_max) of the cube for the symmetric bounds [mu, 1/mu], mu in the ball m.
+    """(p_min, p_max) of the cube for the symmetric bounds [mu, 1/mu], mu in the ball (or series) m.
 
     prop1: vertices Q+, Q- of the Q-axis technique, chi1 = (mu - 1)/2, chi2 = min(1 - mu, (1/mu - 1)/2)
     (`branch` "upper" for mu >= 1/2, else "lower"). corollary: vertices Q*+, Q- of strategy 3, p_max =
     rho(Q+) - 1 (eq. 36a), p_min = the Q coordinate at rho_min = max(Q- bound, R- bound) of (36b)
     (`branch` "Q-" for mu >= mu*, "R-" below, "max" on the sliver enclosing mu*).
+    Generated: prop1_upper_cube, prop1_lower_cube, corollary_q_cube, corollary_r_cube.
     """
+    g = mx.generated()
     if kind == "prop1":
-        chi2 = (1 / m - 1) / 2 if branch == "upper" else 1 - m
-        return _p_of_chi(chi2), _p_of_chi((m - 1) / 2)
-    rho_min = {"Q-": q_minus_bound, "R-": r_minus_bound}[branch](m) if branch != "max" else q_minus_bound(m).max(r_minus_bound(m))
-    return (rho_min - (3 - 2 * square(rho_min)).sqrt()) / 3, q_plus_bound(m) - 1
+        return g.prop1_upper_cube(m) if branch == "upper" else g.prop1_lower_cube(m)  # type: ignore[no-any-return]
+    if branch == "max":  # the Q coordinate (17) increases with rho: the larger bound gives the larger p_min
+        (q_min, p_max), (r_min, _) = g.corollary_q_cube(m), g.corollary_r_cube(m)
+        return q_min.max(r_min), p_max
+    return g.corollary_q_cube(m) if branch == "Q-" else g.corollary_r_cube(m)  # type: ignore[no-any-return]
 
 
-def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
-    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None on a serial singularity.
-
-    Rows of J^-1 are (p - rho_i e_i)/(p_i - rho_i) (eq. 1): 1 on the diagonal, -p_j/w_i off it, so
-    M_ii = 1/w_i^2 and M_ij = -p_i/w_j - p_j/w_i + p_k^2/(w_i w_j).
-    """
-    sq = [square(v) for v in p]
-    w2 = [1 - sq[1] - sq[2], 1 - sq[0] - sq[2], 1 - sq[0] - sq[1]]
-    if not all(constant_term(v) > 0 for v in w2):
+def gram(p: tuple[Any, Any, Any]) -> Any:
+    """M = J^-1 J^-T at p (generated gram_from_point), or None where it is not finite (a serial singularity in the ball)."""
+    try:
+        m = mx.gram_cartesian(p)
+    except (ValueError, ZeroDivisionError):  # a series denominator whose enclosure holds 0
         return None
-    w = [v.sqrt() for v in w2]
-    m = [[None] * 3 for _ in range(3)]
-    for i in range(3):
-        m[i][i] = 1 / w2[i]
-        for j in range(i + 1, 3):
-            k = 3 - i - j
-            m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[k] / (w[i] * w[j])
-    return m
+    entries = [e if isinstance(e, load_flint().arb) else e.coeffs()[0] for row in m for e in row]
+    return m if all(e.is_finite() for e in entries) else None
 
 
 def _minors(b: list[list[Any]]) -> tuple[Any, Any, Any]:
@@ -113,12 +101,18 @@ class BoxReport:
         return not (self.relaxed or self.undecided or self.refuted)
 
     def summary(self) -> str:
+        """One paragraph of prose: what was proved, what was not, by nearest vertex."""
         lo, hi = self.mu_range
+        name = {"prop1": "Proposition 1", "corollary": "the Corollary"}[self.kind]
+        bounds = "[mu, 1/mu]" if self.factor == 1 else f"[{self.factor} mu, 1/({self.factor} mu)]"
+        near = ", ".join(f"{VERTEX_NAMES.get(v, 't = ' + v)} {n}" for v, n in sorted(self.near.items(), key=lambda kv: -kv[1]))
         return (
-            f"{self.kind}: mu in [{lo}, {hi}], bounds [{self.factor} mu, 1/({self.factor} mu)]: {self.processed} boxes processed, "
-            f"depth {self.deepest} (max {self.max_depth}), {self.certified} certified, {len(self.relaxed)} certified only with eps = {EPSILON}, "
-            f"{len(self.undecided)} undecided, {len(self.refuted)} refuted; not certified by nearest vertex (t) "
-            f"{self.near}; {self.seconds:.1f} s"
+            f"{name} (transmission factors in {bounds} over its cube) for mu in [{lo}, {hi}]: {plural(self.certified, 'box')} proved, "
+            f"{plural(len(self.relaxed), 'box')} proved only with the bounds relaxed by the factor 1 - {EPSILON}, "
+            f"{plural(len(self.undecided), 'box')} undecided (neither proved nor refuted), {plural(len(self.refuted), 'box')} refuted; "
+            f"{plural(self.processed, 'box')} processed, to depth {self.deepest} of {self.max_depth}"
+            + (f"; the boxes not proved lie nearest to {near}" if near else "")
+            + f" ({self.seconds:.1f} s)."
         )
 
     def as_dict(self) -> dict[str, Any]:
@@ -142,6 +136,14 @@ class BoxReport:
 
 
 Box = tuple[Fraction, Fraction, tuple[Fraction, ...], tuple[Fraction, ...]]
+VERTEX_NAMES = {"000": "Q- (t = 000)", "111": "Q+ (t = 111)"}
+
+
+def plural(n: int, word: str) -> str:
+    """'1 box', '2 boxes', 'no box'."""
+    if n == 0:
+        return f"no {word}"
+    return f"{n} {word}" if n == 1 else f"{n} {word}es" if word.endswith("x") else f"{n} {word}s"
 
 
 def _describe(box: Box) -> list[str]:

@@ -1,5 +1,5 @@
-"""`orthoglide certify`: rigorous enclosures of the constants, Proposition 1, the Corollary, and the
-prototype's joint-space singularity-freeness."""
+"""`orthoglide certify`: rigorous enclosures of the constants, Proposition 1, the Corollary, the prototype's
+joint-space singularities, and the certified extremes of Section 5.2 that settle (27) and its branch conditions."""
 
 from __future__ import annotations
 
@@ -10,11 +10,12 @@ from typing import Any
 
 from .. import certify
 from ..atomic import write_atomic
+from ..certify.transmission import plural
 from ..errors import InputError
 from ..progress import bar
 from .support import output_file
 
-WHAT = ("constants", "prop1", "corollary", "singularity", "all")
+WHAT = ("constants", "prop1", "corollary", "singularity", "sections", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
 DEPTH = {"prop1": certify.MAX_DEPTH, "corollary": certify.MAX_DEPTH - 2}
 
@@ -34,25 +35,59 @@ def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.
             report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=bar(kind, quiet))
             reports.append(report)
             out[kind] = report.as_dict()
+    if what in ("sections", "all"):
+        from ..certify.sections import record_sections
+
+        out.update(record_sections(progress=bar("sections 5.2-5.3", quiet)))
     return out, reports
 
 
+def _point(values: list[str]) -> str:
+    return "(" + ", ".join(f"{float(Fraction(v)):.6f}" for v in values) + ")"
+
+
 def _singularity_outcome(r: dict[str, Any]) -> str:
+    boxes = plural(r["boxes_processed"], "box")
     if r["regular"]:
-        return "singularity-free (certified)"
+        return f"free of parallel and serial singularities, proved on {boxes}"
     if r["singular_point"]:
-        return "singular: G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")"
-    return f"undecided ({r['undecided']} boxes at the smallest size)"
+        return f"singular: the assembly margin of eq. (4) is negative at rho = {_point(r['singular_point'])}, a point of the set ({boxes})"
+    return f"undecided: {plural(r['undecided'], 'box')} at the smallest size neither proved nor refuted ({boxes})"
+
+
+def prose(data: dict[str, Any], reports: list[certify.BoxReport]) -> str:
+    """The text output: one sentence or paragraph per result."""
+    lines = []
+    for name, e in data.get("constants", {}).items():
+        lines.append(f"{name} lies in [{e['lower']}, {e['upper']}] (width {e['width']}): {e['method']}.")
+    for r in data.get("singularity", []):
+        lines.append(f"The joint space of {r['label']} is {_singularity_outcome(r)}.")
+    lines += [r.summary() for r in reports]
+    if "sections" in data:
+        from ..certify.sections import describe
+
+        lines += describe(data["sections"])
+    return "\n".join(lines)
+
+
+def _existing_record(name: str, target: Any) -> dict[str, Any]:
+    """The record that `--record` with a single `--what` updates (its other entries are kept)."""
+    try:
+        previous = json.loads(target.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        previous = None
+    if not isinstance(previous, dict) or "constants" not in previous:
+        raise InputError(f"--record with a single --what updates an existing certificate record; {name!r} is not one (use --what all)")
+    return previous
 
 
 def run(args: argparse.Namespace) -> None:
-    if args.record is not None and args.what != "all":
-        raise InputError("--record writes the whole certificate: use it with --what all")
     target = None if args.record is None else output_file("--record", args.record)
+    previous = {} if target is None or args.what == "all" else _existing_record(args.record, target)
     data, reports = record(args.what, args.quiet)
     if target is not None:
         try:
-            write_atomic(target, json.dumps(data, indent=2) + "\n")
+            write_atomic(target, json.dumps({**previous, **data}, indent=2) + "\n")
         except OSError as exc:
             raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
     if args.json:
@@ -63,19 +98,19 @@ def run(args: argparse.Namespace) -> None:
                 data[report.kind]["seconds"] = round(report.seconds, 3)
             print(json.dumps(data, indent=2))
         return
-    lines = []
-    for name, e in data.get("constants", {}).items():
-        lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
-    for r in data.get("singularity", []):
-        lines.append(f"{r['label']}: W_rho {_singularity_outcome(r)}; {r['boxes_processed']} boxes")
-    lines += [r.summary() for r in reports]
-    print("\n".join(lines))
+    print(prose(data, reports))
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularity-freeness")
-    p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
+    p = sub.add_parser(
+        "certify",
+        help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularities, "
+        "and the certified extremes of Section 5.2 (sections)",
+    )
+    p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all; sections: the switch points of (27), "
+                   "the branch conditions and the grid of certified indices, several minutes)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
+    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (with a single "
+                   "--what: update that entry of the existing record FILE)")
     p.set_defaults(run=run)

@@ -48,7 +48,15 @@ def run(args: argparse.Namespace) -> None:
     else:
         data[d.spec.index] = d.spec.low if d.spec.index == "manipulability" else d.spec.high
     data["strategies"] = [s.as_dict() for s in d.strategies]
-    emit(args, data, table(d))
+    text = table(d)
+    if args.certify:
+        from .certified import certified_design  # python-flint only when asked for
+
+        certificates, lines = certified_design(d)
+        for entry, certificate in zip(data["strategies"], certificates):
+            entry["certificate"] = certificate
+        text += "\n" + "\n".join(lines)
+    emit(args, data, text)
 
 
 def register(sub: Any) -> None:
@@ -60,5 +68,7 @@ def register(sub: Any) -> None:
     p.add_argument("--manipulability", type=number, help="lower bound D on the manipulability (0 < D < 1)")
     p.add_argument("--condition", type=number, help="upper bound K on the condition number (K > 1)")
     p.add_argument("--strategy", type=_strategy, help="1, 2 or 3 (default: all three)")
+    p.add_argument("--certify", action="store_true",
+                   help="also prove the design's transmission factors over its cube and joint space (arb branch and bound; needs python-flint)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)

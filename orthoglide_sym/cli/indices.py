@@ -11,7 +11,7 @@ from .support import emit, fmt, number
 
 def run(args: argparse.Namespace) -> None:
     g = global_indices(args.rho_min, args.rho_max, args.L)
-    data = {
+    data: dict[str, Any] = {
         "rho_min": g.rho_min,
         "rho_max": g.rho_max,
         "L": g.L,
@@ -29,6 +29,11 @@ def run(args: argparse.Namespace) -> None:
         lines.append("mu_max: W_rho holds a parallel singularity (rho_max >= sqrt(3/2) L): no finite bound")
     else:
         lines.append(f"mu_max = {g.mu_max:.10g} at {g.critical_max}, rho = {fmt(g.where_max or ())}")
+    if args.certify:
+        from .certified import certified_indices  # python-flint only when asked for
+
+        data["certified"], text = certified_indices(g.rho_min, g.rho_max, g.L)
+        lines += text
     emit(args, data, "\n".join(lines))
 
 
@@ -37,5 +42,7 @@ def register(sub: Any) -> None:
     p.add_argument("--rho-min", type=number, required=True, help="lower joint limit")
     p.add_argument("--rho-max", type=number, required=True, help="upper joint limit")
     p.add_argument("--L", type=number, default=1.0, help="link length (default 1)")
+    p.add_argument("--certify", action="store_true",
+                   help="also prove enclosures of mu_min and mu_max (arb branch and bound, width <= 1e-8; needs python-flint)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)
