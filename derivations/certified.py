@@ -116,8 +116,6 @@ def _box_claim(kind: str, c: dict) -> Claim:
         f"vertex in t: {c['uncertified_by_nearest_vertex']}); {len(c['relaxed'])} of them are proved with the bounds relaxed to "
         f"[(1 - {eps}) mu, 1/((1 - {eps}) mu)], a weaker statement"
     )
-    branches = c.get("branches", [])
-    cells = {b: sum(1 for *_, x in branches if x == b) for b in {x for *_, x in branches}}
     return verdict_from(
         f"{kind}-certified",
         section,
@@ -131,9 +129,9 @@ def _box_claim(kind: str, c: dict) -> Claim:
         evidence=(
             f"branch and bound ({RECORD}) over (mu, t), p = p_min(mu) + t (p_max(mu) - p_min(mu)), t in [0, 1]^3, restricted "
             f"to t_x <= t_y <= t_z (permutation symmetry); {c['mu_cells']} initial mu cells, centred form in mu; "
-            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The cube's formula is taken per mu cell on the branch "
-            f"proved there (cells by branch: {cells}; for the Corollary the sign of Q- bound - R- bound, generated mu_star_equation, "
-            "proved on each cell; the cell holding mu* uses the larger of the two). The bound is attained at Q+ (and Q-), so boxes "
+            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The cube's formula is taken per mu cell (Proposition 1: "
+            "cut at mu = 1/2; the Corollary: the Q- bound above the certified enclosure of mu*, the R- bound below it, the larger of "
+            "the two on the cell holding it). The bound is attained at Q+ (and Q-), so boxes "
             "touching them cannot be decided strictly; a box is refuted when its centre or a Q vertex in it certainly violates the bounds"
         ),
     )

@@ -35,6 +35,7 @@ CURVES: dict[str, Callable[[Any, Any, Any], tuple[Any, Any, Any]]] = {
 }
 INTERIOR = {"edge-": "R-", "edge+": "R+", "face-": "S-", "face+": "S+", "edge-mixed": "edge-mixed"}
 SAMPLES, GOLDEN_STEPS, FACE_GRID, COMPASS_STEPS = 33, 48, 25, 60
+FACE_STARTS = 8  # local minima of the face grids refined by a compass search, lowest first
 
 
 def transmission(x: Array, jinv: Array) -> tuple[Array, Array]:
@@ -146,13 +147,20 @@ def _curves(box: Box, f: Callable[[Array], Array]) -> tuple[float, tuple[float, 
 
         grid = np.linspace(lo, hi, SAMPLES)
         scanned = f(build(grid))
-        k = int(np.argmin(scanned))
-        value, t = _golden(f, build, np.array(grid[max(k - 1, 0)]), np.array(grid[min(k + 1, SAMPLES - 1)]))
-        if scanned[k] <= value:
-            value, t = scanned[k], grid[k]
-        if value < best[0]:
-            best = (float(value), _point(build(np.array(t))), _kind(name, float(t), box))
+        k = _local_minima(scanned)  # every dip of the scan is refined, not only the lowest sample
+        refined, at = _golden(f, build, grid[np.maximum(k - 1, 0)], grid[np.minimum(k + 1, SAMPLES - 1)])
+        values, ts = np.concatenate([refined, scanned[k]]), np.concatenate([at, grid[k]])
+        j = int(np.argmin(values))
+        if values[j] < best[0]:
+            best = (float(values[j]), _point(build(np.array(ts[j]))), _kind(name, float(ts[j]), box))
     return best
+
+
+def _local_minima(values: Array) -> NDArray[np.intp]:
+    """Indices of the samples no larger than their neighbours (finite ones; the first sample if none is finite)."""
+    padded = np.concatenate([[np.inf], values, [np.inf]])
+    k = np.flatnonzero((values <= padded[:-2]) & (values <= padded[2:]) & np.isfinite(values))
+    return k if len(k) else np.array([int(np.argmin(values))])
 
 
 def _point(x: Array) -> Point:
@@ -225,9 +233,28 @@ def extreme(box: Box, index: str, pick: str) -> Extreme:
     value, where, kind = _curves(box, f)
     points = _faces(box)
     values = f(points)
-    k = int(np.argmin(values))
-    if values[k] < value - 1e-12 * max(1.0, abs(value)):
+    for k in _face_minima(values)[:FACE_STARTS]:  # the lowest local minima of the face grids, each refined
+        if not values[k] < value - 1e-12 * max(1.0, abs(value)):
+            break
         face_value, x = _compass(box, f, points[k], float(values[k]))
         if face_value < value - 1e-12 * max(1.0, abs(value)):
             value, where, kind = face_value, _point(x), "face"
     return Extreme(sign * value, where, kind)
+
+
+def _face_minima(values: Array) -> NDArray[np.intp]:
+    """Indices (into the face points) of the grid samples no larger than their grid neighbours, lowest first."""
+    n = FACE_GRID * FACE_GRID
+    faces = values[: 6 * n].reshape(6, FACE_GRID, FACE_GRID)
+    padded = np.pad(faces, ((0, 0), (1, 1), (1, 1)), constant_values=np.inf)
+    centre = padded[:, 1:-1, 1:-1]
+    local = np.isfinite(centre)
+    for di, dj in ((0, 1), (2, 1), (1, 0), (1, 2)):
+        local &= centre <= padded[:, di : di + FACE_GRID, dj : dj + FACE_GRID]
+    k = np.flatnonzero(local.ravel())
+    rest = np.arange(6 * n, len(values))  # the points on the constraint plane: only the lowest of them
+    if len(rest) and np.isfinite(values[rest]).any():
+        k = np.append(k, rest[int(np.argmin(values[rest]))])
+    if not len(k):
+        k = np.array([int(np.argmin(values))])
+    return k[np.argsort(values[k], kind="stable")]

@@ -51,6 +51,9 @@ def test_recorded_settings_are_the_defaults():
 def test_prop1_sub_range_certified_away_from_vertices_coarse():
     report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=8, cells=1)
     assert report.certified > 0 and not report.refuted
+    text = report.summary()  # what `orthoglide certify` prints: prose, counts with their nouns, vertices by name
+    assert text.startswith("Proposition 1 (transmission factors in [mu, 1/mu] over its cube) for mu in [3/5, 13/20]: ")
+    assert "{" not in text and "1 boxes" not in text and "undecided (neither proved nor refuted)" in text and text.endswith(" s).")
 
 
 def test_wrong_bound_is_refuted_not_certified():
@@ -90,4 +93,29 @@ def test_singularity_certificate_finds_the_singular_set_left_by_the_software_lim
     report = certify.certify_singularity_free("mu 1/4", Fraction(lo), Fraction(hi), limit)
     assert not report.regular and report.singular_point is not None
     point = [Fraction(v) for v in report.singular_point]
-    assert sum(point) <= limit
+    assert sum(point) <= limit and all(Fraction(lo) <= v <= Fraction(hi) for v in point)  # a point of the set itself
+
+
+def test_recorded_claims_say_undecided_for_boxes_neither_proved_nor_refuted():
+    """Undecided boxes make a proposition's verdict undecided (not domain-restricted, which reads as refuted there)."""
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    for kind in certify.KINDS:
+        c, stored = claims[f"{kind}-certified"], STORED[kind]
+        if stored["undecided"] or stored["relaxed"]:
+            assert c["verdict"] == "undecided" and "neither proved nor refuted" in c["domain"]
+        assert c["verdict"] != "domain-restricted"
+
+
+def test_constants_evidence_states_the_recorded_decimals():
+    from orthoglide_sym.certify.balls import DECIMALS
+
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    assert f"rounded outward to {DECIMALS} decimals" in claims["constants-certified"]["evidence"]
+    assert all(len(v["lower"].split(".")[1]) == DECIMALS for v in STORED["constants"].values())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["prop1", "corollary"])
+def test_transmission_certificates_reproduce_the_record(kind):
+    fresh = cli_certify.record(kind)[0][kind]
+    assert fresh == STORED[kind]

@@ -34,10 +34,10 @@ GRID_WIDTH = F(1, 10**9)
 SWITCH_WIDTH = F(1, 10**12)  # the runs that classify a family near a switch resolve the extreme this finely
 SWITCH_STEPS = 24
 SWITCH_GOAL = F(1, 10**6)  # enclosures of the switch points at most this wide
-SHORTFALL_RANGE = (F(1, 20), F(3, 10))
-SHORTFALL_GOAL = F(5, 10**5)
-SHORTFALL_WIDTH = F(1, 10**7)
-SHORTFALL_RUNS = 120
+SHORTFALL_RANGE = (F(1, 20), F(3, 10))  # the face and edge regions of (27) and past the edge- -> Q- switch
+SHORTFALL_GOAL = F(2, 10**5)
+SHORTFALL_WIDTH = F(1, 10**6)
+SHORTFALL_RUNS = 400
 BOXES = 200_000
 RHO_MIN_27 = ("1/10", "11/100", "57/500", "23/200", "29/250", "3/25", "3/20", "1/5", "28/125", "599/2500", "2397/10000", "1199/5000",
               "2399/10000", "6/25", "3/10", "1/2", "4/5", "41/50", "83/100", "9/10", "47/50", "19/20", "97/100", "49/50")
