@@ -140,6 +140,7 @@ def _box_claim(kind: str, c: dict) -> Claim:
 # --------------------------------------------------------------------------- Section 5.2 from the certified extremes
 
 F = Fraction
+ATTAINED = F(1, 10**12)  # an extreme certified to lie this close to a bound it attains counts as meeting it (stated in the claims)
 FAMILY_OF_BRANCH = {"S-": "face-", "R-": "edge-", "Q-": "Q-", "Q+": "Q+"}  # the family of points each branch of (27) names
 DIGITS = 30
 
@@ -451,7 +452,9 @@ def _symmetric_claim(entries: list[dict]) -> Claim:
     for e in entries:
         mu = F(e["mu"])
         low, high = e["mu_min"], e["mu_max"]
-        within = F(low["lower"]) >= mu and high["upper"] is not None and F(high["upper"]) <= 1 / mu
+        # the bounds are attained (at Q+, and at Q- above mu*), so equality with them is not provable by enclosures: within
+        # means inside [mu, 1/mu] widened by ATTAINED (the record's outward rounding to 15 decimals alone adds 1e-15)
+        within = F(low["lower"]) >= mu - ATTAINED and high["upper"] is not None and F(high["upper"]) <= 1 / mu + ATTAINED
         near = F(high["upper"]) - 1 / mu < F(1, 10**6) if high["upper"] is not None else False  # 1/mu attained
         pair = "(Q+, Q-)" if _mp(mu) >= star else "(Q+, R-)"
         binding_low = low["family"] == "Q-" and F(low["lower"]) - mu < F(1, 10**6)
@@ -471,7 +474,8 @@ def _symmetric_claim(entries: list[dict]) -> Claim:
         method="certified",
         evidence=(
             f"{RECORD}: the limits of (36) from the generated bounds, rounded inward to rationals, and certified mu_min, mu_max over "
-            "their W_rho; 'binding' = the bound 1/mu reached by mu_max within 1e-6 and, for mu >= mu*, mu reached by mu_min at Q- "
+            "their W_rho; 'within' = inside [mu, 1/mu] up to 1e-12 (the bounds are attained, so an enclosure cannot prove equality); "
+            "'binding' = the bound 1/mu reached by mu_max within 1e-6 and, for mu >= mu*, mu reached by mu_min at Q- "
             "(below mu*, mu_min stays above mu)"
         ),
     )

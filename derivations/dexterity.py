@@ -22,6 +22,7 @@ from . import jacobian, kinematics, printed
 from .claims import Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, bar, chi, constraint_equations, px, py, pz, rx, ry, rz
+from .typeset import Prose
 
 SECTION_W, SECTION_COND, SECTION_LAMBDA = "4.1", "4.2", "4.3"
 Delta, delta, lam, phi = printed.Delta, printed.delta, printed.lam, printed.phi
@@ -38,25 +39,19 @@ ZERO = {px: 0, py: 0, pz: 0}
 # Q-axis forms, from the general inverse Jacobian (5)
 
 
-@cache
-def qaxis_inverse_jacobian_in_chi() -> sp.Matrix:
-    """(5) at p = p(chi) (1,1,1), rho = rho(chi) (1,1,1) of Section 3.2: the matrix (7) in chi."""
-    _, p_of_chi, rho_of_chi = jacobian.qaxis_parametrisation()
-    point = {s: p_of_chi for s in P} | {s: rho_of_chi for s in RHO}
-    return sp.simplify(jacobian.inverse_jacobian().subs(point))
 
 
 @cache
 def qaxis_manipulability() -> sp.Expr:
     """eq. (8): w = sqrt(det(J^-1 J^-T)) on the Q-axis."""
-    M = qaxis_inverse_jacobian_in_chi()
+    M = jacobian.qaxis_inverse_jacobian_in_chi()
     return sp.simplify(sp.sqrt(sp.factor((M * M.T).det())))
 
 
 @cache
 def qaxis_eigen() -> tuple[tuple[sp.Expr, int, tuple[sp.Matrix, ...]], ...]:
     """Eigenvalues of the Q-axis J^-1 with multiplicity and eigenvectors, simple one first (Section 4.2)."""
-    found = [(sp.factor(v), k, tuple(vs)) for v, k, vs in qaxis_inverse_jacobian_in_chi().eigenvects()]
+    found = [(sp.factor(v), k, tuple(vs)) for v, k, vs in jacobian.qaxis_inverse_jacobian_in_chi().eigenvects()]
     return tuple(sorted(found, key=lambda e: e[1]))
 
 
@@ -81,7 +76,7 @@ def qaxis_condition_number() -> sp.Piecewise:
 @cache
 def manipulability_cubic() -> sp.Expr:
     """eq. (10): w(chi) = Delta as a polynomial; w = det J^-1 on the interval, where 1 + 2chi > 0."""
-    return sp.expand(qaxis_inverse_jacobian_in_chi().det() - Delta)
+    return sp.expand(jacobian.qaxis_inverse_jacobian_in_chi().det() - Delta)
 
 
 @cache
@@ -135,20 +130,26 @@ def condition_chi_range() -> tuple[sp.Expr, sp.Expr]:
 
 
 @cache
-def transmission_chi_range() -> tuple[sp.Expr, sp.Expr]:
-    """(chi1, chi2) with lambda_min <= factor <= lambda_max for both Q-axis factors (Section 4.3).
+def transmission_chi_ends() -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], ...]:
+    """(factor, lower end, upper end) for each Q-axis factor: lambda_min <= factor <= lambda_max on [lower, upper].
 
     Each factor is monotone on the interval (see `_direction`): an increasing one meets
-    lambda_min at its lower end, a decreasing one lambda_max; chi1 is the largest lower end.
+    lambda_min at its lower end, a decreasing one lambda_max.
     """
-    lower, upper = [], []
+    ends = []
     for factor in qaxis_transmission_factors():
         at_min, = sp.solve(sp.Eq(factor, lam_min), chi)
         at_max, = sp.solve(sp.Eq(factor, lam_max), chi)
         increasing = _direction(factor) > 0
-        lower.append(at_min if increasing else at_max)
-        upper.append(at_max if increasing else at_min)
-    return sp.Max(*lower), sp.Min(*upper)
+        ends.append((factor, at_min if increasing else at_max, at_max if increasing else at_min))
+    return tuple(ends)
+
+
+@cache
+def transmission_chi_range() -> tuple[sp.Expr, sp.Expr]:
+    """eq. (16) as derived: (chi1, chi2), chi1 the largest lower end of `transmission_chi_ends`, chi2 the smallest upper end."""
+    ends = transmission_chi_ends()
+    return sp.Max(*(lower for _, lower, _ in ends)), sp.Min(*(upper for _, _, upper in ends))
 
 
 @cache
@@ -257,7 +258,7 @@ def _eq9() -> Claim:
     hessian = sp.hessian(det, P).subs(ZERO).applyfunc(sp.simplify)
     curvatures = sorted(v for v, k in hessian.eigenvals().items() for _ in range(k))
     quadratic = sp.expand((P.T * hessian * P)[0] / 2)
-    excess = sp.factor(1 - qaxis_inverse_jacobian_in_chi().det())
+    excess = sp.factor(1 - jacobian.qaxis_inverse_jacobian_in_chi().det())
     below_one = sp.solve_univariate_inequality(excess > 0, chi, relational=False)
     on_axis = at_p0 == 1 and (INTERVAL - sp.FiniteSet(0)).is_subset(below_one)
     on_x_axis = sp.simplify(det.subs({py: 0, pz: 0}))
@@ -283,8 +284,8 @@ def _eq9() -> Claim:
             f"(where rho_x = 0). On the Q-axis 1 - det J^-1 = {text(excess)} > 0 for chi in (-1/2, 1) except chi = 0 "
             "(sympy.solve_univariate_inequality), so the claim holds there"
         ),
-        corrected=f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
-        f"(= 1 on the coordinate axes, {text(1 + quadratic)} + O(|p|^3) near p0)",
+        corrected=Prose(f"det J^-1 <= 1, with equality only at p0, on {QAXIS}; elsewhere in W0 det J^-1 >= 1 occurs "
+                   "(= 1 on the coordinate axes, ", 1 + quadratic, " + O(|p|^3) near p0)"),
     )
 
 
@@ -311,7 +312,7 @@ def _manipulability_root_claims() -> Iterator[Claim]:
         ),
         domain={phi: (sp.Rational(1, 10), 3)},
     )
-    w = qaxis_inverse_jacobian_in_chi().det()
+    w = jacobian.qaxis_inverse_jacobian_in_chi().det()
     sides = tuple(_direction(w, half) for half in HALVES)
     follow, how = _limits_follow()
     located = range1.is_subset(sp.Interval.open(sp.Rational(-1, 2), 0)) and range2.is_subset(sp.Interval.open(0, 1))
@@ -336,7 +337,7 @@ def _manipulability_root_claims() -> Iterator[Claim]:
 
 def _condition_claims() -> Iterator[Claim]:
     yield _eq11()
-    M = qaxis_inverse_jacobian_in_chi()
+    M = jacobian.qaxis_inverse_jacobian_in_chi()
     eigen = qaxis_eigen()
     positive = all(INTERVAL.is_subset(sp.solve_univariate_inequality(v > 0, chi, relational=False)) for v, _, _ in eigen)
     yield verdict_from(
@@ -344,7 +345,7 @@ def _condition_claims() -> Iterator[Claim]:
         SECTION_COND,
         "On the Q-axis cond(J^-1) is the ratio of the largest to the smallest eigenvalue of J^-1",
         "along the Q-axis the inverse Jacobian is symmetrical; cond = ratio of the largest to the smallest eigenvalue",
-        f"J^-1(chi) = {text(M)}; eigenvalues {text([v for v, _, _ in eigen])}",
+        Prose("J^-1(chi) = ", M, "; eigenvalues ", sp.Tuple(*[v for v, _, _ in eigen])),
         holds=M == M.T and positive,
         method="symbolic",
         evidence=(
@@ -525,8 +526,8 @@ def _eq15() -> Claim:
         SECTION_LAMBDA,
         "On the Q-axis lambda_1 = 1 + 2chi has its eigenvector along the axis, lambda_{2,3} = 1 - chi across it",
         "lambda_1 = 1 + 2chi: eigenvector along the Q-axis; lambda_{2,3} = 1 - chi: eigenvectors perpendicular to it",
-        f"eigenvectors of {text(axial)}: {text(list(v_axial))}; of {text(transverse)}: {text(list(v_transverse))}; "
-        f"transmission factors (15) {text(qaxis_transmission_factors())}",
+        Prose("eigenvectors of ", axial, ": ", sp.Tuple(*v_axial), "; of ", transverse, ": ", sp.Tuple(*v_transverse),
+              "; transmission factors (15) ", sp.Tuple(*qaxis_transmission_factors())),
         holds=along and across,
         method="symbolic",
         evidence=(
@@ -574,6 +575,9 @@ def claims() -> tuple[Claim, ...]:
     return (*_manipulability_claims(), *_condition_claims(), *_transmission_claims())
 
 
+CHI = ("the Q-axis parameter chi, eq. (7)",)
+
+
 def module() -> Module:
     transmission = tuple(e.rewrite(sp.Piecewise) for e in transmission_chi_range())  # numpy.select, no functools
     return Module(
@@ -581,13 +585,23 @@ def module() -> Module:
         source="dexterity",
         doc="Dexterity indices on the Q-axis and the chi ranges they admit, Section 4, eqs. (8)-(16).",
         functions=(
-            Function("qaxis_manipulability", (chi,), qaxis_manipulability(), "w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).", ("chi",)),
+            Function(
+                "qaxis_manipulability",
+                (chi,),
+                qaxis_manipulability(),
+                "w(chi) = (1 - chi)^2 |1 + 2chi| on the Q-axis, eq. (8).",
+                ("chi",),
+                CHI,
+                "w, the manipulability (|det J^-1|)",
+            ),
             Function(
                 "qaxis_condition_number",
                 (chi,),
                 qaxis_condition_number(),
                 "cond(J^-1(chi)) on the Q-axis, eq. (13): ratio of the eigenvalues 1 + 2chi and 1 - chi.",
                 ("chi",),
+                CHI,
+                "the condition number, >= 1",
             ),
             Function(
                 "qaxis_transmission_factors",
@@ -596,6 +610,8 @@ def module() -> Module:
                 "Velocity transmission factors on the Q-axis, Section 4.3 (eq. 15): (along the axis,\n"
                 "across it) = (1/(1 + 2chi), 1/(1 - chi)), the inverse eigenvalues of J^-1(chi).",
                 ("chi",),
+                CHI,
+                "(along the axis, across it)",
             ),
             Function(
                 "chi_range_from_manipulability",
@@ -605,6 +621,8 @@ def module() -> Module:
                 "closest to zero. ERRATUM eq. (10): chi2 = 1/2 + cos(phi/3 + pi/3), not cos(phi/3 - pi/3)\n"
                 "(that is the third root, in (1, 3/2)); phi = acos(1 - 2 Delta).",
                 ("Delta",),
+                ("the manipulability bound Delta, 0 < Delta < 1",),
+                "(chi1, chi2)",
             ),
             Function(
                 "chi_range_from_condition",
@@ -612,6 +630,8 @@ def module() -> Module:
                 condition_chi_range(),
                 "(chi1, chi2) with cond <= delta on [chi1, chi2], delta > 1: the inverses of (13).",
                 ("delta",),
+                ("the condition-number bound delta > 1",),
+                "(chi1, chi2)",
             ),
             Function(
                 "chi_range_from_transmission",
@@ -622,6 +642,8 @@ def module() -> Module:
                 "chi2 = min{1 - 1/lambda_max, (1/lambda_min - 1)/2} (the printed form bounds the\n"
                 "eigenvalues of J^-1; the two agree when lambda_max = 1/lambda_min).",
                 ("lambda_min", "lambda_max"),
+                ("the lower bound of the transmission factors, < 1", "the upper bound, > 1"),
+                "(chi1, chi2)",
             ),
         ),
     )

@@ -21,12 +21,13 @@ from typing import Any
 
 import numpy as np
 
+from . import chunks
 from .design import StrategyDesign, design
-from .errors import InputError, OutsideWorkspaceError, SingularPoseError
-from .generated import jacobian as _gj
+from .errors import InputError, OutsideWorkspaceError
+from .generated import checks as _checks
 from .generated import kinematics as _gk
-from .kinematics import SINGULAR_TOLERANCE, SMALLEST_JOINT, Array
-from .validate import real
+from .kinematics import SMALLEST_JOINT, Array
+from .validate import label, real, show
 from .workspace import factors_from_pose
 
 __all__ = ["prototype_design", "encoder_offset", "OffsetResult"]
@@ -61,28 +62,34 @@ class OffsetResult:
             "set": f"the commanded cube [{d.p_min:.1f}, {d.p_max:.1f}]^3 mm",
         }
 
-    def as_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
+        """Every length (the offset, the points, the design's) in mm, as `unit` says."""
         return {
+            "unit": "mm",
             "offset": self.offset,
             "model": self.model(),
             "mu_cube": list(self.mu_cube),
             "at_min": list(self.at_min),
             "at_max": list(self.at_max),
-            "design": self.design.as_dict(),
+            "design": self.design.to_dict(),
         }
 
 
 def _factors_at(commanded: Array, delta: Array) -> Array:
     """Factors (n, 3) at the actual poses of commanded points (L = 1) with joint offsets delta (3,)."""
     rho = np.stack(_gk.inverse_kinematics(*commanded.T, 1.0, 1, 1, 1), axis=-1) + delta
+    too_large = f"the {label('offset')} is too large for the {label('design')}"
     if np.any((rho < SMALLEST_JOINT) | (rho > 2.0)):
-        raise OutsideWorkspaceError("the offset takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
-    if np.any(_gk.direct_kinematics_margin(*rho.T, 1.0) <= SINGULAR_TOLERANCE):
-        raise OutsideWorkspaceError("the offset takes the joints of the cube onto or beyond the parallel singularity")
-    actual = np.stack(_gk.direct_kinematics(*rho.T, 1.0, -1), axis=-1)
+        raise OutsideWorkspaceError(f"{too_large}: it takes joints of the cube outside their range 0 < rho <= 2L (eq. 2)")
+    actual, status = chunks.run(_gk.checked_direct_kinematics, np.asarray(rho, dtype=np.float64), 1.0, -1, width=3)  # eq. (4) with the runtime's checks
+    chunks.raise_for(
+        status,
+        {
+            _checks.OUTSIDE_WORKSPACE: lambda i: f"{too_large}: it takes the joints of the cube beyond the parallel singularity",
+            _checks.PARALLEL_SINGULARITY: lambda i: f"{too_large}: it takes the cube onto the parallel singularity",
+        },
+    )
     args = tuple(np.ascontiguousarray(a) for a in (*actual.T, *rho.T))
-    if np.any(np.abs(_gj.inverse_jacobian_det(*args)) <= SINGULAR_TOLERANCE):
-        raise SingularPoseError("the offset takes the cube onto the parallel singularity")
     return np.stack(factors_from_pose(*args), axis=-1)
 
 
@@ -109,7 +116,7 @@ def encoder_offset(offset: float, joints: str = AXES, design: StrategyDesign | N
     """mu_cube of `design` (default: the prototype) with the encoders of `joints` offset by `offset` mm."""
     offset = real("offset", offset)
     if not isinstance(joints, str) or not joints or any(j not in AXES for j in joints) or len(set(joints)) != len(joints):
-        raise InputError(f"joints must be distinct letters of 'xyz', got {joints!r}")
+        raise InputError(f"{label('joints')} must be distinct letters of 'xyz', got {show(joints)}")
     if design is not None and not isinstance(design, StrategyDesign):
         raise InputError(f"design must be a design.StrategyDesign (see prototype_design), got {type(design).__name__}")
     design = prototype_design() if design is None else design

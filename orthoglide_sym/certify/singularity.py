@@ -21,7 +21,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import InputError
-from ..validate import exact
+from ..validate import exact, show
 from . import matrices as mx
 from .balls import precision
 from .boxes import ISOTROPIC_JOINTS, Box, Cut, Domain, cube
@@ -119,12 +119,12 @@ def certify_singularity_free(label: str, rho_min: Any, rho_max: Any, rho_sum_max
         raise InputError(f"label must be a string, got {type(label).__name__}")
     rho_min, rho_max = exact("rho_min", rho_min), exact("rho_max", rho_max)
     if not 0 < rho_min < rho_max <= 2:
-        raise InputError(f"rho_min and rho_max must satisfy 0 < rho_min < rho_max <= 2 (eq. 2, L = 1), got [{rho_min}, {rho_max}]")
+        raise InputError(f"rho_min and rho_max must satisfy 0 < rho_min < rho_max <= 2 (eq. 2, L = 1), got [{show(rho_min)}, {show(rho_max)}]")
     cut = None
     if rho_sum_max is not None:
         limit = exact("rho_sum_max", rho_sum_max)
         if limit < sum(ISOTROPIC_JOINTS):
-            raise InputError(f"rho_sum_max must be at least 3 (rho = (1, 1, 1) in the set), got {limit}")
+            raise InputError(f"rho_sum_max must be at least 3 (rho = (1, 1, 1) in the set), got {show(limit)}")
         cut = Cut((0, 1, 2), limit)
     report = SingularityReport(label, rho_min, rho_max, None if cut is None else cut.limit)
     domain = Domain(cube(rho_min, rho_max), cut, symmetric=(0, 1, 2))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from fractions import Fraction
 from typing import Any
 
@@ -13,7 +14,8 @@ from ..atomic import write_atomic
 from ..certify.transmission import plural
 from ..errors import InputError
 from ..progress import bar
-from .support import output_file
+from ..validate import show
+from .support import command, output_file, runs
 
 WHAT = ("constants", "prop1", "corollary", "singularity", "sections", "all")
 # the settings of the recorded certificates (derivations/certificates.json) and the default run
@@ -77,19 +79,25 @@ def _existing_record(name: str, target: Any) -> dict[str, Any]:
     except (OSError, ValueError):
         previous = None
     if not isinstance(previous, dict) or "constants" not in previous:
-        raise InputError(f"--record with a single --what updates an existing certificate record; {name!r} is not one (use --what all)")
+        raise InputError(f"--record with a single --what updates an existing certificate record; {show(name)} is not one (use --what all)")
     return previous
 
 
 def run(args: argparse.Namespace) -> None:
-    target = None if args.record is None else output_file("--record", args.record)
+    if args.record == "-" and args.json:
+        raise InputError("--record - and --json both print to standard output: give one of them")
+    target = None if args.record in (None, "-") else output_file("--record", args.record)
     previous = {} if target is None or args.what == "all" else _existing_record(args.record, target)
     data, reports = record(args.what, args.quiet)
+    certificate = json.dumps({**previous, **data}, indent=2) + "\n"
+    if args.record == "-":
+        sys.stdout.write(certificate)
+        return
     if target is not None:
         try:
-            write_atomic(target, json.dumps({**previous, **data}, indent=2) + "\n")
+            write_atomic(target, certificate)
         except OSError as exc:
-            raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
+            raise InputError(f"--record: cannot write {show(args.record)}: {exc.strerror or exc}") from None
     if args.json:
         if args.what == "constants":
             print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))
@@ -102,15 +110,16 @@ def run(args: argparse.Namespace) -> None:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser(
-        "certify",
-        help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularities, "
-        "and the certified extremes of Section 5.2 (sections)",
-    )
+    p = command(sub, "certify", "rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularities, "
+                "and the certified extremes of Section 5.2 that settle (27) and its branch conditions (sections)",
+                units="joint values in units of L (L = 1); the prototype's joint spaces as designed for mu = 0.5",
+                examples=["certify --what constants", "certify --what singularity --json", "certify --record derivations/certificates.json",
+                          "certify --what sections --record derivations/certificates.json"])
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all; sections: the switch points of (27), "
-                   "the branch conditions and the grid of certified indices, several minutes)")
+                   "the branch conditions and the grid of certified indices, tens of minutes)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (with a single "
-                   "--what: update that entry of the existing record FILE)")
-    p.set_defaults(run=run)
+    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
+                   "replaced whole; with a single --what, that entry of the existing record FILE is replaced); '-' prints it instead "
+                   "of the summary")
+    runs(p, run)
