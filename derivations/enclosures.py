@@ -190,8 +190,30 @@ def claims() -> Iterator[Claim]:
     return iter(())
 
 
+ARG_DOCS = {
+    "rx": "joint value rho_x (L = 1)",
+    "ry": "joint value rho_y",
+    "rz": "joint value rho_z",
+    "s": "sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1",
+    "px": "tool point coordinate p_x (L = 1)",
+    "py": "tool point coordinate p_y",
+    "pz": "tool point coordinate p_z",
+    "rho": "the joint value of the Q-axis point (rho, rho, rho) (L = 1)",
+    "p": "the coordinate of the Q-axis point (p, p, p) (L = 1)",
+    "r": "the joint limit at which the point's x joint lies (L = 1)",
+    "mu": "the transmission bound mu of [mu, 1/mu], 0 < mu < 1",
+}
+
+
 def _f(name: str, args: tuple[sp.Symbol, ...], outputs, doc: str, names: tuple[str, ...]) -> Function:
-    return Function(name, args, outputs, doc, names)
+    """A function of balls (or series, or Taylor models) documented from ARG_DOCS and its output's shape."""
+    if isinstance(outputs, sp.MatrixBase):
+        returns = f"the {outputs.rows} x {outputs.cols} matrix, as a tuple of rows, enclosed like the arguments"
+    elif isinstance(outputs, tuple):
+        returns = f"the {len(outputs)} values, as a tuple, enclosed like the arguments"
+    else:
+        returns = "the value, enclosed like the arguments"
+    return Function(name, args, outputs, doc, names, tuple(ARG_DOCS[n] for n in names), returns)
 
 
 def module() -> Module:

@@ -14,6 +14,14 @@ Ball = flint.arb | flint.arb_series
 def assembly_margin(rx: Ball, ry: Ball, rz: Ball) -> Ball:
     """(B^2 - 4AC)/B^2 of eq. (4), L = 1: positive inside the region R_L, 0 on the parallel singularity.
     The functions of joint values below take s = sqrt(assembly_margin(rx, ry, rz)) as their last argument.
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 13
@@ -30,6 +38,15 @@ def assembly_margin(rx: Ball, ry: Ball, rz: Ball) -> Ball:
 def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball, Ball]:
     """Tool point p(rho) of eq. (4) on the mode m = -1, L = 1: p_i = rho_i/2 + t/rho_i,
     t = -(1 + s)/(2 sum rho_k^-2), s = sqrt(assembly_margin).
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 22
@@ -47,6 +64,15 @@ def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball
 
 def axial_parts_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball, Ball]:
     """(p_i - rho_i) at the joint values rho (eq. 4, m = -1): negative, zero only on a serial singularity.
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 25
@@ -64,6 +90,15 @@ def axial_parts_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball
 
 def gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball, ...], ...]:
     """M = J^-1 J^-T = D_u K D_u at the joint values rho (eqs. 4, 5; m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
+
+    Returns:
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 43
@@ -96,6 +131,15 @@ def gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball,
 
 def inverse_gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball, ...], ...]:
     """N = J^T J = D_w adj(K) D_w / det K at the joint values rho (eqs. 4, 5; m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
+
+    Returns:
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 92
@@ -135,6 +179,15 @@ def inverse_gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tup
 
 def inverse_jacobian_det_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> Ball:
     """det J^-1 (eq. 6) at the joint values rho (eq. 4, m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 38
@@ -153,6 +206,14 @@ def inverse_jacobian_det_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> B
 
 def axial_squares_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[Ball, Ball, Ball]:
     """(rho_i - p_i)^2 = 1 - p_j^2 - p_k^2 of eq. (3), L = 1: positive off the serial singularities.
+
+    Args:
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 10
@@ -172,6 +233,14 @@ def axial_squares_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[Ball, Ball, 
 
 def gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).
+
+    Args:
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
+
+    Returns:
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 44
@@ -201,6 +270,14 @@ def gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...
 
 def inverse_gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).
+
+    Args:
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
+
+    Returns:
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 192
@@ -272,6 +349,14 @@ def inverse_gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, .
 
 def inverse_jacobian_det_from_point(px: Ball, py: Ball, pz: Ball) -> Ball:
     """det J^-1 (eq. 6) at the tool point p (eq. 3, s = +1, L = 1).
+
+    Args:
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 33
@@ -294,6 +379,12 @@ def inverse_jacobian_det_from_point(px: Ball, py: Ball, pz: Ball) -> Ball:
 
 def qaxis_singular_values_from_rho(rho: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point with joint values (rho, rho, rho), eq. (7), L = 1.
+
+    Args:
+        rho: the joint value of the Q-axis point (rho, rho, rho) (L = 1)
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -312,6 +403,12 @@ def qaxis_singular_values_from_rho(rho: Ball) -> tuple[Ball, Ball, Ball]:
 
 def qaxis_singular_values_from_point(p: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point (p, p, p), eq. (7), L = 1.
+
+    Args:
+        p: the coordinate of the Q-axis point (p, p, p) (L = 1)
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 9
@@ -330,6 +427,12 @@ def qaxis_singular_values_from_point(p: Ball) -> tuple[Ball, Ball, Ball]:
 
 def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the S- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 20
@@ -352,6 +455,12 @@ def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 def s_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of s_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 16
@@ -368,6 +477,12 @@ def s_point_largest_singular_value(r: Ball) -> Ball:
 
 def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the R- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 67
@@ -400,6 +515,12 @@ def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 def r_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of r_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 59
@@ -422,6 +543,12 @@ def r_point_largest_singular_value(r: Ball) -> Ball:
 
 def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the Q- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -442,6 +569,12 @@ def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 def q_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of q_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -455,6 +588,12 @@ def q_point_largest_singular_value(r: Ball) -> Ball:
 
 def r_point_other_joint(r: Ball) -> Ball:
     """The third joint value rho_2 of the R- point, eq. (20), L = 1.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 7
@@ -467,6 +606,12 @@ def r_point_other_joint(r: Ball) -> Ball:
 
 def s_point_other_joint(r: Ball) -> Ball:
     """The other two joint values rho_2 of the S- point, eq. (24), L = 1.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 5
@@ -480,6 +625,12 @@ def s_point_other_joint(r: Ball) -> Ball:
 
 def symmetric_rho_max(mu: Ball) -> Ball:
     """Upper joint limit of the symmetric bounds [mu, 1/mu] over W_rho, the Q+ bound (36a).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 12
@@ -493,6 +644,12 @@ def symmetric_rho_max(mu: Ball) -> Ball:
 
 def symmetric_rho_min_q(mu: Ball) -> Ball:
     """Lower joint limit from Q- for [mu, 1/mu] over W_rho, the Q- bound of (36b).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -506,6 +663,12 @@ def symmetric_rho_min_q(mu: Ball) -> Ball:
 
 def symmetric_rho_min_r(mu: Ball) -> Ball:
     """Lower joint limit from R- for [mu, 1/mu] over W_rho, the R- bound of (36b).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 6
@@ -519,6 +682,12 @@ def symmetric_rho_min_r(mu: Ball) -> Ball:
 
 def mu_star_equation(mu: Ball) -> Ball:
     """Q- bound minus R- bound of (36b): mu* is its root in (1/3, 1), positive above it.
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 19
@@ -533,6 +702,12 @@ def mu_star_equation(mu: Ball) -> Ball:
 
 def rho_sr_equation(r: Ball) -> Ball:
     """Largest singular value at S- minus that at R-: rho_SR is its root (27).
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 76
@@ -559,6 +734,12 @@ def rho_sr_equation(r: Ball) -> Ball:
 
 def rho_rq_equation(r: Ball) -> Ball:
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 73
@@ -583,6 +764,12 @@ def rho_rq_equation(r: Ball) -> Ball:
 
 def strategy1_equation(mu: Ball) -> Ball:
     """1 + p(Q+) - sqrt(3/2), chi(Q+) = (mu - 1)/2: strategy 1's rho_max minus the singular sqrt(3/2) (Section 5.3).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 13
@@ -596,6 +783,12 @@ def strategy1_equation(mu: Ball) -> Ball:
 
 def s_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the S- point of joint limit r: 1/s_point_largest_singular_value.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -612,6 +805,12 @@ def s_point_smallest_factor(r: Ball) -> Ball:
 
 def r_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the R- point of joint limit r: 1/r_point_largest_singular_value.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 58
@@ -634,6 +833,12 @@ def r_point_smallest_factor(r: Ball) -> Ball:
 
 def q_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the Q- point of joint limit r: 1/q_point_largest_singular_value.
+
+    Args:
+        r: the joint limit at which the point's x joint lies (L = 1)
+
+    Returns:
+        the value, enclosed like the arguments
     """
 
     # Total ops: 15
@@ -647,6 +852,12 @@ def q_point_smallest_factor(r: Ball) -> Ball:
 
 def prop1_upper_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-upper (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 18
@@ -664,6 +875,12 @@ def prop1_upper_cube(mu: Ball) -> tuple[Ball, Ball]:
 
 def prop1_lower_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-lower (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -681,6 +898,12 @@ def prop1_lower_cube(mu: Ball) -> tuple[Ball, Ball]:
 
 def corollary_q_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-q (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 30
@@ -701,6 +924,12 @@ def corollary_q_cube(mu: Ball) -> tuple[Ball, Ball]:
 
 def corollary_r_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-r (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
+
+    Returns:
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 26
