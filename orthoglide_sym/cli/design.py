@@ -10,6 +10,7 @@ import math
 from typing import Any
 
 from ..design import Design, Excess, Sweep, sweep
+from ..errors import InputError
 from ..validate import show
 from .support import Parser, command, number, runs
 
@@ -96,15 +97,27 @@ def csv_table(records: list[dict[str, Any]]) -> str:
 
 
 def run(args: argparse.Namespace) -> None:
+    if args.certify and args.csv:
+        raise InputError("--certify prints its certificates with the text table or --json, not --csv")
     given = {name: getattr(args, name) for name in CRITERIA}
     designs: Sweep[Design] = sweep(args.cube, strategy=args.strategy, **given)
     several = len(designs) > 1
-    if args.json:
-        print(json.dumps([d.to_dict() for d in designs] if several else designs[0].to_dict(), indent=2))
-    elif args.csv:
+    if args.csv:
         print(csv_table(designs.to_records()))
+        return
+    data, texts = [d.to_dict() for d in designs], [table(d) for d in designs]
+    if args.certify:
+        from .certified import certified_design  # python-flint only when asked for
+
+        for d, entry, k in zip(designs, data, range(len(texts))):
+            certificates, lines = certified_design(d)
+            for strategy, certificate in zip(entry["strategies"], certificates):
+                strategy["certificate"] = certificate
+            texts[k] += "\n" + "\n".join(lines)
+    if args.json:
+        print(json.dumps(data if several else data[0], indent=2))
     else:
-        print("\n\n".join(table(d) for d in designs))
+        print("\n\n".join(texts))
 
 
 def register(sub: Any) -> None:
@@ -127,4 +140,6 @@ def register(sub: Any) -> None:
     output = p.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print JSON: one design, or a list of them for several values")
     output.add_argument("--csv", action="store_true", help="print a CSV table: one row a strategy of each design, full precision")
+    p.add_argument("--certify", action="store_true", help="also prove each design's transmission factors over its cube and joint "
+                   "space (arb branch and bound, about a minute for three strategies; needs python-flint)")
     runs(p, run)
