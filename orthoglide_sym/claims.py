@@ -10,8 +10,9 @@ from typing import Any
 
 from .render import table_html
 
-VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "definition")
-"""Every verdict of the record, in the order of the summaries; "definition" marks what the paper defines rather than claims."""
+VERDICTS = ("confirmed", "erratum", "domain-restricted", "not-reproduced", "pending", "definition", "undecided")
+"""Every verdict of the record, in the order of the summaries; "definition" marks what the paper defines rather than claims,
+"undecided" what a certificate neither proved nor refuted."""
 STATEMENTS = ("paper", "derived", "corrected")  # the fields with a typeset form, `<field>_math`
 
 

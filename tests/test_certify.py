@@ -51,6 +51,9 @@ def test_recorded_settings_are_the_defaults():
 def test_prop1_sub_range_certified_away_from_vertices_coarse():
     report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=8, cells=1)
     assert report.certified > 0 and not report.refuted
+    text = report.summary()  # what `orthoglide certify` prints: prose, counts with their nouns, vertices by name
+    assert text.startswith("Proposition 1 (transmission factors in [mu, 1/mu] over its cube) for mu in [3/5, 13/20]: ")
+    assert "{" not in text and "1 boxes" not in text and "undecided (neither proved nor refuted)" in text and text.endswith(" s).")
 
 
 def test_wrong_bound_is_refuted_not_certified():
@@ -90,7 +93,32 @@ def test_singularity_certificate_finds_the_singular_set_left_by_the_software_lim
     report = certify.certify_singularity_free("mu 1/4", Fraction(lo), Fraction(hi), limit)
     assert not report.regular and report.singular_point is not None
     point = [Fraction(v) for v in report.singular_point]
-    assert sum(point) <= limit
+    assert sum(point) <= limit and all(Fraction(lo) <= v <= Fraction(hi) for v in point)  # a point of the set itself
+
+
+def test_recorded_claims_say_undecided_for_boxes_neither_proved_nor_refuted():
+    """Undecided boxes make a proposition's verdict undecided (not domain-restricted, which reads as refuted there)."""
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    for kind in certify.KINDS:
+        c, stored = claims[f"{kind}-certified"], STORED[kind]
+        if stored["undecided"] or stored["relaxed"]:
+            assert c["verdict"] == "undecided" and "neither proved nor refuted" in c["domain"]
+        assert c["verdict"] != "domain-restricted"
+
+
+def test_constants_evidence_states_the_recorded_decimals():
+    from orthoglide_sym.certify.balls import DECIMALS
+
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    assert f"rounded outward to {DECIMALS} decimals" in claims["constants-certified"]["evidence"]
+    assert all(len(v["lower"].split(".")[1]) == DECIMALS for v in STORED["constants"].values())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["prop1", "corollary"])
+def test_transmission_certificates_reproduce_the_record(kind):
+    fresh = cli_certify.record(kind)[0][kind]
+    assert fresh == STORED[kind]
 
 
 # ---- what a certificate must not claim: undecided boxes, boxes flint cannot evaluate, a Newton step without a root
@@ -103,19 +131,18 @@ def test_a_report_with_an_undecided_box_does_not_hold():
     assert report.holds is False and report.as_dict()["holds"] is False
 
 
-def test_a_box_flint_cannot_evaluate_is_undecided():
-    """mu in [1/16, 1/8], the whole cube: the centred form's series in mu has a denominator enclosing 0, which flint
-    refuses (ValueError). The box is neither proved nor refuted: undecided, never certified."""
-    import flint
-
+def test_a_box_whose_matrix_cannot_be_enclosed_is_undecided(monkeypatch):
+    """Where flint cannot enclose M = J^-1 J^-T (a p box that crosses the cylinders: a square root of a ball holding
+    negatives, or a series denominator holding 0), `gram` gives None; such a box is neither proved nor refuted:
+    undecided, never certified. The failure is made to happen on every box of a range that certifies otherwise."""
+    from orthoglide_sym.certify import transmission as tr
     from orthoglide_sym.certify.balls import ball
-    from orthoglide_sym.certify.transmission import _minors_at
 
-    t = (ball(Fraction(0), Fraction(1)),) * 3
-    with pytest.raises(ValueError):  # the case this test is about
-        _minors_at("prop1", flint.arb_series([ball(Fraction(1, 16), Fraction(1, 8)), 1], prec=2), t, flint.arb(1), "lower")
-    report = certify.certify_transmission("prop1", (Fraction(1, 16), Fraction(1, 8)), max_depth=0, cells=1)
-    assert (report.processed, report.certified, len(report.undecided), len(report.relaxed)) == (1, 0, 1, 0)
+    assert tr.gram(tuple(ball(Fraction(1, 2), Fraction(9, 10)) for _ in range(3))) is None
+    monkeypatch.setattr(tr, "gram", lambda p: None)
+    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=0, cells=1)
+    assert (report.processed, report.certified, len(report.undecided) + len(report.relaxed), report.refuted) == (1, 0, 1, [])
+    assert report.holds is False
 
 
 def test_an_undecided_singularity_box_is_not_regular():

@@ -130,10 +130,22 @@ PINNED = {
     # Section 5.2
     "constants-certified":         ("confirmed", "certified"),
     # Section 5.3
-    "prop1-certified":             ("domain-restricted", "certified"),
-    "corollary-certified":         ("domain-restricted", "certified"),
+    "prop1-certified":             ("undecided", "certified"),
+    "corollary-certified":         ("undecided", "certified"),
     # Section 6
     "sec6-singularity-certified":  ("confirmed", "certified"),
+    # Section 5.2
+    "eq27-switches-certified":     ("erratum", "certified"),
+    "eq27-shortfall-certified":    ("erratum", "certified"),
+    "eq27-values-certified":       ("erratum", "certified"),
+    "eq27-condition-certified":    ("erratum", "certified"),
+    "eq29-condition-certified":    ("confirmed", "certified"),
+    "eq31-condition-certified":    ("erratum", "certified"),
+    "eq33-condition-certified":    ("erratum", "certified"),
+    "eq32-range-certified":        ("erratum", "certified"),
+    "eq36-certified":              ("confirmed", "certified"),
+    # Section 5.3
+    "sec5.3-strategy2-certified":  ("confirmed", "certified"),
 }
 
 

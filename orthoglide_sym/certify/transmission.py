@@ -10,9 +10,10 @@ from typing import Any
 
 from ..errors import InputError
 from ..validate import callback, exact, integer, one_of, show
+from . import matrices as mx
 from .balls import ball, load_flint
+from .boxes import DIMENSION
 from .constants import enclose_constants
-from .formulas import gram, q_coordinate, q_minus_bound, q_plus_bound, qaxis_p_of_chi, r_minus_bound
 
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
 KINDS = ("prop1", "corollary")
@@ -21,21 +22,35 @@ MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 chang
 MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
 MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
+MU_WEIGHT = 4  # a box's mu side counts this many times its width when choosing the side to bisect: p moves fast with mu
 
 
 def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
-    """(p_min, p_max) of the cube for the symmetric bounds [mu, 1/mu], mu in the ball m.
+    """(p_min, p_max) of the cube for the symmetric bounds [mu, 1/mu], mu in the ball (or series) m.
 
     prop1: vertices Q+, Q- of the Q-axis technique, chi1 = (mu - 1)/2, chi2 = min(1 - mu, (1/mu - 1)/2)
     (`branch` "upper" for mu >= 1/2, else "lower"). corollary: vertices Q*+, Q- of strategy 3, p_max =
     rho(Q+) - 1 (eq. 36a), p_min = the Q coordinate at rho_min = max(Q- bound, R- bound) of (36b)
     (`branch` "Q-" for mu >= mu*, "R-" below, "max" on the sliver enclosing mu*).
+    Generated: prop1_upper_cube, prop1_lower_cube, corollary_q_cube, corollary_r_cube.
     """
+    g = mx.generated()
     if kind == "prop1":
-        chi2 = (1 / m - 1) / 2 if branch == "upper" else 1 - m
-        return qaxis_p_of_chi(chi2), qaxis_p_of_chi((m - 1) / 2)
-    rho_min = {"Q-": q_minus_bound, "R-": r_minus_bound}[branch](m) if branch != "max" else q_minus_bound(m).max(r_minus_bound(m))
-    return q_coordinate(rho_min), q_plus_bound(m) - 1
+        return g.prop1_upper_cube(m) if branch == "upper" else g.prop1_lower_cube(m)  # type: ignore[no-any-return]
+    if branch == "max":  # the Q coordinate (17) increases with rho: the larger bound gives the larger p_min
+        (q_min, p_max), (r_min, _) = g.corollary_q_cube(m), g.corollary_r_cube(m)
+        return q_min.max(r_min), p_max
+    return g.corollary_q_cube(m) if branch == "Q-" else g.corollary_r_cube(m)  # type: ignore[no-any-return]
+
+
+def gram(p: tuple[Any, Any, Any]) -> Any:
+    """M = J^-1 J^-T at p (generated gram_from_point), or None where it is not finite (a serial singularity in the ball)."""
+    try:
+        m = mx.gram_cartesian(p)
+    except (ValueError, ZeroDivisionError):  # a series denominator whose enclosure holds 0
+        return None
+    entries = [e if isinstance(e, load_flint().arb) else e.coeffs()[0] for row in m for e in row]
+    return m if all(e.is_finite() for e in entries) else None
 
 
 def _minors(b: list[list[Any]]) -> tuple[Any, Any, Any]:
@@ -88,12 +103,18 @@ class BoxReport:
         return not (self.relaxed or self.undecided or self.refuted)
 
     def summary(self) -> str:
+        """One paragraph of prose: what was proved, what was not, by nearest vertex."""
         lo, hi = self.mu_range
+        name = {"prop1": "Proposition 1", "corollary": "the Corollary"}[self.kind]
+        bounds = "[mu, 1/mu]" if self.factor == 1 else f"[{self.factor} mu, 1/({self.factor} mu)]"
+        near = ", ".join(f"{VERTEX_NAMES.get(v, 't = ' + v)} {n}" for v, n in sorted(self.near.items(), key=lambda kv: -kv[1]))
         return (
-            f"{self.kind}: mu in [{lo}, {hi}], bounds [{self.factor} mu, 1/({self.factor} mu)]: {self.processed} boxes processed, "
-            f"depth {self.deepest} (max {self.max_depth}), {self.certified} certified, {len(self.relaxed)} certified only with eps = {EPSILON}, "
-            f"{len(self.undecided)} undecided, {len(self.refuted)} refuted; not certified by nearest vertex (t) "
-            f"{self.near}; {self.seconds:.1f} s"
+            f"{name} (transmission factors in {bounds} over its cube) for mu in [{lo}, {hi}]: {plural(self.certified, 'box')} proved, "
+            f"{plural(len(self.relaxed), 'box')} proved only with the bounds relaxed by the factor 1 - {EPSILON}, "
+            f"{plural(len(self.undecided), 'box')} undecided (neither proved nor refuted), {plural(len(self.refuted), 'box')} refuted; "
+            f"{plural(self.processed, 'box')} processed, to depth {self.deepest} of {self.max_depth}"
+            + (f"; the boxes not proved lie nearest to {near}" if near else "")
+            + f" ({self.seconds:.1f} s)."
         )
 
     def as_dict(self) -> dict[str, Any]:
@@ -117,6 +138,14 @@ class BoxReport:
 
 
 Box = tuple[Fraction, Fraction, tuple[Fraction, ...], tuple[Fraction, ...]]
+VERTEX_NAMES = {"000": "Q- (t = 000)", "111": "Q+ (t = 111)"}
+
+
+def plural(n: int, word: str) -> str:
+    """'1 box', '2 boxes', 'no box'."""
+    if n == 0:
+        return f"no {word}"
+    return f"{n} {word}" if n == 1 else f"{n} {word}es" if word.endswith("x") else f"{n} {word}s"
 
 
 def _describe(box: Box) -> list[str]:
@@ -188,7 +217,7 @@ def _nearest_vertex(box: Box) -> str:
 def _split(box: Box) -> tuple[Box, Box]:
     """Bisect the widest side (mu counted four times its width: p moves fast with mu)."""
     mlo, mhi, tlo, thi = box
-    widths = [4 * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
+    widths = [MU_WEIGHT * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
     k = max(range(4), key=lambda i: widths[i])
     if k == 0:
         mid = (mlo + mhi) / 2
@@ -259,7 +288,7 @@ def certify_transmission(
         total = hi - lo
         done = Fraction(0)
         for a, b, branch in parts:
-            stack: list[tuple[Box, int]] = [((a, b, (Fraction(0),) * 3, (Fraction(1),) * 3), 0)]
+            stack: list[tuple[Box, int]] = [((a, b, (Fraction(0),) * DIMENSION, (Fraction(1),) * DIMENSION), 0)]
             while stack:
                 box, depth = stack.pop()
                 report.processed += 1
