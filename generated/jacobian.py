@@ -280,7 +280,11 @@ def qaxis_chi_from_rho(rho: Real, L: Real) -> Real:
     return (L - rho)*(L + rho)/(_x0 + rho*numpy.sqrt(3*_x0 - 2*rho**2))
 
 
-def checked_inverse_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+CHECKED_INVERSE_JACOBIAN_ROWS = 15
+"""Rows of the scratch array `work` of checked_inverse_jacobian."""
+
+
+def checked_inverse_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """J^-1 = d rho / d p at the pose (p, rho), eq. (5), checked.
 
     Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_inverse_jacobian.
@@ -292,6 +296,7 @@ def checked_inverse_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, r
         rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
         ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
         rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+        work: scratch rows (CHECKED_INVERSE_JACOBIAN_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (j00, j01, j02, j10, j11, j12, j20, j21, j22, status): J^-1, row-major.
@@ -303,20 +308,45 @@ def checked_inverse_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, r
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(px, py, pz, rx, ry, rz).shape, dtype=numpy.int8)
-        px = numpy.array(numpy.broadcast_to(px, _status.shape), dtype=float)
-        py = numpy.array(numpy.broadcast_to(py, _status.shape), dtype=float)
-        pz = numpy.array(numpy.broadcast_to(pz, _status.shape), dtype=float)
-        rx = numpy.array(numpy.broadcast_to(rx, _status.shape), dtype=float)
-        ry = numpy.array(numpy.broadcast_to(ry, _status.shape), dtype=float)
-        rz = numpy.array(numpy.broadcast_to(rz, _status.shape), dtype=float)
+        if work is None:
+            work = numpy.empty((CHECKED_INVERSE_JACOBIAN_ROWS,) + _status.shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, _w9, _w10, _w11, _w12, _w13, _w14, = work[:CHECKED_INVERSE_JACOBIAN_ROWS]
+        _b0, _b1, _b2, = numpy.empty((3,) + _status.shape, dtype=numpy.bool_)
+        numpy.positive(px, out=_w0)
+        px = _w0
+        numpy.positive(py, out=_w1)
+        py = _w1
+        numpy.positive(pz, out=_w2)
+        pz = _w2
+        numpy.positive(rx, out=_w3)
+        rx = _w3
+        numpy.positive(ry, out=_w4)
+        ry = _w4
+        numpy.positive(rz, out=_w5)
+        rz = _w5
         # the size of the pose: the magnitudes of its coordinates summed
-        size = abs(px) + abs(py) + abs(pz) + abs(rx) + abs(ry) + abs(rz)
+        size = numpy.absolute(px, out=_w6)
+        numpy.absolute(py, out=_w7)
+        numpy.add(size, _w7, out=size)
+        numpy.absolute(pz, out=_w8)
+        numpy.add(size, _w8, out=size)
+        numpy.absolute(rx, out=_w9)
+        numpy.add(size, _w9, out=size)
+        numpy.absolute(ry, out=_w10)
+        numpy.add(size, _w10, out=size)
+        numpy.absolute(rz, out=_w11)
+        numpy.add(size, _w11, out=size)
         # p and rho finite
-        _failed = numpy.logical_not((size <= LARGEST_DOUBLE))
+        _failed = numpy.less_equal(size, LARGEST_DOUBLE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)
-        _i = numpy.flatnonzero(((size > SCALE_RANGE) | (SCALE_RANGE*size < 1)))
+        numpy.greater(size, SCALE_RANGE, out=_b1)
+        numpy.multiply(SCALE_RANGE, size, out=_w7)
+        numpy.less(_w7, 1, out=_b2)
+        numpy.logical_or(_b1, _b2, out=_b1)
+        _i = numpy.flatnonzero(_b1)
         if _i.size:
             _px_i = px[_i]
             _py_i = py[_i]
@@ -338,53 +368,66 @@ def checked_inverse_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, r
             rx[_i] = _rx_i
             ry[_i] = _ry_i
             rz[_i] = _rz_i
-        del _i, size
         # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
-        dx = px - rx
-        dy = py - ry
-        dz = pz - rz
-        dyz = dy*dz
-        inv = 1/(dx*dyz)
-        _t3_3_0 = dx*inv
-        del dx
-        ux = dyz*inv
-        del dyz, inv
-        uy = _t3_3_0*dz
-        del dz
-        uz = _t3_3_0*dy
-        del _t3_3_0, dy
+        dx = numpy.subtract(px, rx, out=_w6)
+        dy = numpy.subtract(py, ry, out=_w7)
+        dz = numpy.subtract(pz, rz, out=_w8)
+        dyz = numpy.multiply(dy, dz, out=_w9)
+        inv = numpy.multiply(dx, dyz, out=_w10)
+        numpy.divide(1, inv, out=inv)
+        _t3_3_0 = numpy.multiply(dx, inv, out=_w11)
+        ux = numpy.multiply(dyz, inv, out=_w6)
+        uy = numpy.multiply(_t3_3_0, dz, out=_w10)
+        uz = numpy.multiply(_t3_3_0, dy, out=_w8)
         # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
-        qx = px**2
-        qy = py**2
-        qz = pz**2
-        tan2x = ux**2*(qy + qz)
-        tan2y = uy**2*(qx + qz)
-        del qz
-        tan2z = uz**2*(qx + qy)
-        del qx, qy
+        qx = numpy.square(px, out=_w7)
+        qy = numpy.square(py, out=_w11)
+        qz = numpy.square(pz, out=_w9)
+        tan2x = numpy.square(ux, out=_w12)
+        numpy.add(qy, qz, out=_w13)
+        numpy.multiply(tan2x, _w13, out=tan2x)
+        tan2y = numpy.square(uy, out=_w13)
+        numpy.add(qx, qz, out=_w14)
+        numpy.multiply(tan2y, _w14, out=tan2y)
+        tan2z = numpy.square(uz, out=_w9)
+        numpy.add(qx, qy, out=_w14)
+        numpy.multiply(tan2z, _w14, out=tan2z)
         # eq. (3): cos^2 = 1/(1 + tan^2) of every bar's angle to its axis > tolerance
-        _failed = numpy.logical_not((SINGULAR_TOLERANCE*(tan2x + 1) < 1) & (SINGULAR_TOLERANCE*(tan2y + 1) < 1) & (SINGULAR_TOLERANCE*(tan2z + 1) < 1))
-        del tan2x, tan2y, tan2z
+        numpy.add(tan2x, 1, out=_w11)
+        numpy.multiply(SINGULAR_TOLERANCE, _w11, out=_w11)
+        _failed = numpy.less(_w11, 1, out=_b0)
+        numpy.add(tan2y, 1, out=_w7)
+        numpy.multiply(SINGULAR_TOLERANCE, _w7, out=_w7)
+        numpy.less(_w7, 1, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.add(tan2z, 1, out=_w7)
+        numpy.multiply(SINGULAR_TOLERANCE, _w7, out=_w7)
+        numpy.less(_w7, 1, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = SERIAL_SINGULARITY
-        del _failed
 
         # Output terms
+        j00 = 1
+        j01 = numpy.multiply(py, ux, out=_w9)
+        j02 = numpy.multiply(pz, ux, out=_w13)
+        j10 = numpy.multiply(px, uy, out=_w6)
+        j11 = 1
+        j12 = numpy.multiply(pz, uy, out=_w12)
+        j20 = numpy.multiply(px, uz, out=_w10)
+        j21 = numpy.multiply(py, uz, out=_w11)
+        j22 = 1
         return (
-            numpy.broadcast_to(1, _status.shape),
-            numpy.broadcast_to(py*ux, _status.shape),
-            numpy.broadcast_to(pz*ux, _status.shape),
-            numpy.broadcast_to(px*uy, _status.shape),
-            numpy.broadcast_to(1, _status.shape),
-            numpy.broadcast_to(pz*uy, _status.shape),
-            numpy.broadcast_to(px*uz, _status.shape),
-            numpy.broadcast_to(py*uz, _status.shape),
-            numpy.broadcast_to(1, _status.shape),
-            _status,
+            numpy.broadcast_to(j00, _status.shape), numpy.broadcast_to(j01, _status.shape), numpy.broadcast_to(j02, _status.shape), numpy.broadcast_to(j10, _status.shape), numpy.broadcast_to(j11, _status.shape), numpy.broadcast_to(j12, _status.shape), numpy.broadcast_to(j20, _status.shape), numpy.broadcast_to(j21, _status.shape), numpy.broadcast_to(j22, _status.shape), _status,
         )
 
 
-def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+CHECKED_JACOBIAN_ROWS = 21
+"""Rows of the scratch array `work` of checked_jacobian."""
+
+
+def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """J = (J^-1)^-1 at the pose (p, rho), the inverse of eq. (5), checked.
 
     Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_jacobian.
@@ -396,6 +439,7 @@ def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real)
         rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
         ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
         rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+        work: scratch rows (CHECKED_JACOBIAN_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (j00, j01, j02, j10, j11, j12, j20, j21, j22, status): J, row-major.
@@ -403,24 +447,49 @@ def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real)
         the outputs are meaningful only where status is 0.
     """
 
-    # Total ops: 113
+    # Total ops: 107
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(px, py, pz, rx, ry, rz).shape, dtype=numpy.int8)
-        px = numpy.array(numpy.broadcast_to(px, _status.shape), dtype=float)
-        py = numpy.array(numpy.broadcast_to(py, _status.shape), dtype=float)
-        pz = numpy.array(numpy.broadcast_to(pz, _status.shape), dtype=float)
-        rx = numpy.array(numpy.broadcast_to(rx, _status.shape), dtype=float)
-        ry = numpy.array(numpy.broadcast_to(ry, _status.shape), dtype=float)
-        rz = numpy.array(numpy.broadcast_to(rz, _status.shape), dtype=float)
+        if work is None:
+            work = numpy.empty((CHECKED_JACOBIAN_ROWS,) + _status.shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, _w9, _w10, _w11, _w12, _w13, _w14, _w15, _w16, _w17, _w18, _w19, _w20, = work[:CHECKED_JACOBIAN_ROWS]
+        _b0, _b1, _b2, = numpy.empty((3,) + _status.shape, dtype=numpy.bool_)
+        numpy.positive(px, out=_w0)
+        px = _w0
+        numpy.positive(py, out=_w1)
+        py = _w1
+        numpy.positive(pz, out=_w2)
+        pz = _w2
+        numpy.positive(rx, out=_w3)
+        rx = _w3
+        numpy.positive(ry, out=_w4)
+        ry = _w4
+        numpy.positive(rz, out=_w5)
+        rz = _w5
         # the size of the pose: the magnitudes of its coordinates summed
-        size = abs(px) + abs(py) + abs(pz) + abs(rx) + abs(ry) + abs(rz)
+        size = numpy.absolute(px, out=_w6)
+        numpy.absolute(py, out=_w7)
+        numpy.add(size, _w7, out=size)
+        numpy.absolute(pz, out=_w8)
+        numpy.add(size, _w8, out=size)
+        numpy.absolute(rx, out=_w9)
+        numpy.add(size, _w9, out=size)
+        numpy.absolute(ry, out=_w10)
+        numpy.add(size, _w10, out=size)
+        numpy.absolute(rz, out=_w11)
+        numpy.add(size, _w11, out=size)
         # p and rho finite
-        _failed = numpy.logical_not((size <= LARGEST_DOUBLE))
+        _failed = numpy.less_equal(size, LARGEST_DOUBLE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)
-        _i = numpy.flatnonzero(((size > SCALE_RANGE) | (SCALE_RANGE*size < 1)))
+        numpy.greater(size, SCALE_RANGE, out=_b1)
+        numpy.multiply(SCALE_RANGE, size, out=_w7)
+        numpy.less(_w7, 1, out=_b2)
+        numpy.logical_or(_b1, _b2, out=_b1)
+        _i = numpy.flatnonzero(_b1)
         if _i.size:
             _px_i = px[_i]
             _py_i = py[_i]
@@ -442,43 +511,65 @@ def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real)
             rx[_i] = _rx_i
             ry[_i] = _ry_i
             rz[_i] = _rz_i
-        del size
         # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
-        dx = px - rx
-        dy = py - ry
-        dz = pz - rz
-        dyz = dy*dz
-        inv = 1/(dx*dyz)
-        _t3_3_0 = dx*inv
-        ux = dyz*inv
-        del dyz
-        uy = _t3_3_0*dz
-        uz = _t3_3_0*dy
-        del _t3_3_0
+        dx = numpy.subtract(px, rx, out=_w6)
+        dy = numpy.subtract(py, ry, out=_w7)
+        dz = numpy.subtract(pz, rz, out=_w8)
+        dyz = numpy.multiply(dy, dz, out=_w9)
+        inv = numpy.multiply(dx, dyz, out=_w10)
+        numpy.divide(1, inv, out=inv)
+        _t3_3_0 = numpy.multiply(dx, inv, out=_w11)
+        ux = numpy.multiply(dyz, inv, out=_w12)
+        uy = numpy.multiply(_t3_3_0, dz, out=_w9)
+        uz = numpy.multiply(_t3_3_0, dy, out=_w13)
         # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
-        qx = px**2
-        qy = py**2
-        qz = pz**2
-        tan2x = ux**2*(qy + qz)
-        del ux
-        tan2y = uy**2*(qx + qz)
-        del qz, uy
-        tan2z = uz**2*(qx + qy)
-        del qx, qy, uz
+        qx = numpy.square(px, out=_w11)
+        qy = numpy.square(py, out=_w14)
+        qz = numpy.square(pz, out=_w15)
+        tan2x = numpy.square(ux, out=_w16)
+        numpy.add(qy, qz, out=_w17)
+        numpy.multiply(tan2x, _w17, out=tan2x)
+        tan2y = numpy.square(uy, out=_w12)
+        numpy.add(qx, qz, out=_w17)
+        numpy.multiply(tan2y, _w17, out=tan2y)
+        tan2z = numpy.square(uz, out=_w9)
+        numpy.add(qx, qy, out=_w15)
+        numpy.multiply(tan2z, _w15, out=tan2z)
         # eq. (3): cos^2 = 1/(1 + tan^2) of every bar's angle to its axis > tolerance
-        _failed = numpy.logical_not((SINGULAR_TOLERANCE*(tan2x + 1) < 1) & (SINGULAR_TOLERANCE*(tan2y + 1) < 1) & (SINGULAR_TOLERANCE*(tan2z + 1) < 1))
-        del tan2x, tan2y, tan2z
+        numpy.add(tan2x, 1, out=_w13)
+        numpy.multiply(SINGULAR_TOLERANCE, _w13, out=_w13)
+        _failed = numpy.less(_w13, 1, out=_b0)
+        numpy.add(tan2y, 1, out=_w14)
+        numpy.multiply(SINGULAR_TOLERANCE, _w14, out=_w14)
+        numpy.less(_w14, 1, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.add(tan2z, 1, out=_w14)
+        numpy.multiply(SINGULAR_TOLERANCE, _w14, out=_w14)
+        numpy.less(_w14, 1, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = SERIAL_SINGULARITY
         # eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes
-        _t6_0_0 = dx*ry*rz
-        _t6_0_1 = py*rz
-        _t6_0_2 = pz*ry
-        num = _t6_0_0 + rx*(_t6_0_1 + _t6_0_2)
-        num_scale = (abs(_t6_0_1) + abs(_t6_0_2))*abs(rx) + abs(_t6_0_0)
-        del _t6_0_0, _t6_0_1, _t6_0_2
+        _t6_0_0 = numpy.multiply(dx, ry, out=_w9)
+        numpy.multiply(_t6_0_0, rz, out=_t6_0_0)
+        _t6_0_1 = numpy.multiply(py, rz, out=_w12)
+        _t6_0_2 = numpy.multiply(pz, ry, out=_w16)
+        num = numpy.add(_t6_0_1, _t6_0_2, out=_w13)
+        numpy.multiply(rx, num, out=num)
+        numpy.add(_t6_0_0, num, out=num)
+        num_scale = numpy.absolute(_t6_0_1, out=_w14)
+        numpy.absolute(_t6_0_2, out=_w11)
+        numpy.add(num_scale, _w11, out=num_scale)
+        numpy.absolute(rx, out=_w15)
+        numpy.multiply(num_scale, _w15, out=num_scale)
+        numpy.absolute(_t6_0_0, out=_w17)
+        numpy.add(num_scale, _w17, out=num_scale)
         # where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps
-        _i = numpy.flatnonzero((abs(num) < CANCELLATION_LIMIT*num_scale))
+        numpy.absolute(num, out=_w16)
+        numpy.multiply(CANCELLATION_LIMIT, num_scale, out=_w12)
+        numpy.less(_w16, _w12, out=_b1)
+        _i = numpy.flatnonzero(_b1)
         if _i.size:
             _num_i = num[_i]
             _num_scale_i = num_scale[_i]
@@ -502,53 +593,54 @@ def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real)
             _dd_num_10 = _dd_add(_dd_num_9, _dd_num_7)
             _num_i = _dd_num_10[0] + _dd_num_10[1]
             num[_i] = _num_i
-        del _i, num_scale
         # eq. (6): det J^-1
-        det = inv*num
-        del inv
+        det = numpy.multiply(inv, num, out=_w14)
         # eq. (6): |det J^-1| > tolerance
-        _failed = numpy.logical_not((abs(det) > SINGULAR_TOLERANCE))
-        del det
+        numpy.absolute(det, out=_w10)
+        _failed = numpy.greater(_w10, SINGULAR_TOLERANCE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = PARALLEL_SINGULARITY
-        del _failed
         # J = (J^-1)^-1 = cof(B)^T diag(p - rho) / det B: the cross products of the bar vectors
-        _t10_0_0 = py*rz
-        _t10_0_1 = pz*ry
-        _t10_0_2 = px*rz
-        _t10_0_3 = px*ry
-        _t10_0_4 = pz*rx
-        _t10_0_5 = py*rx
-        inv_num = 1/num
-        del num
-        x00 = -_t10_0_0 - _t10_0_1 + ry*rz
+        _t10_0_0 = numpy.multiply(py, rz, out=_w14)
+        _t10_0_1 = numpy.multiply(pz, ry, out=_w10)
+        _t10_0_2 = numpy.multiply(px, rz, out=_w16)
+        _t10_0_3 = numpy.multiply(px, ry, out=_w12)
+        _t10_0_4 = numpy.multiply(pz, rx, out=_w9)
+        _t10_0_5 = numpy.multiply(py, rx, out=_w11)
+        inv_num = numpy.divide(1, num, out=_w15)
+        numpy.negative(_t10_0_0, out=_w17)
+        x00 = numpy.subtract(_w17, _t10_0_1, out=_w13)
+        numpy.multiply(ry, rz, out=_w18)
+        numpy.add(x00, _w18, out=x00)
         x01 = _t10_0_2
         x02 = _t10_0_3
         x10 = _t10_0_0
-        del _t10_0_0
-        x11 = -_t10_0_2 - _t10_0_4 + rx*rz
-        del _t10_0_2
+        numpy.negative(_t10_0_2, out=_w18)
+        x11 = numpy.subtract(_w18, _t10_0_4, out=_w17)
+        numpy.multiply(rx, rz, out=_w19)
+        numpy.add(x11, _w19, out=x11)
         x12 = _t10_0_5
         x20 = _t10_0_1
-        del _t10_0_1
         x21 = _t10_0_4
-        del _t10_0_4
-        x22 = -_t10_0_3 - _t10_0_5 + rx*ry
-        del _t10_0_3, _t10_0_5
+        numpy.negative(_t10_0_3, out=_w19)
+        x22 = numpy.subtract(_w19, _t10_0_5, out=_w18)
+        numpy.multiply(rx, ry, out=_w20)
+        numpy.add(x22, _w20, out=x22)
 
         # Output terms
-        _o0 = dx*inv_num
-        _o1 = dy*inv_num
-        _o2 = dz*inv_num
+        _o0 = numpy.multiply(dx, inv_num, out=_w19)
+        _o1 = numpy.multiply(dy, inv_num, out=_w6)
+        _o2 = numpy.multiply(dz, inv_num, out=_w7)
+        j00 = numpy.multiply(_o0, x00, out=_w15)
+        j01 = numpy.multiply(_o1, x10, out=_w13)
+        j02 = numpy.multiply(_o2, x20, out=_w14)
+        j10 = numpy.multiply(_o0, x01, out=_w10)
+        j11 = numpy.multiply(_o1, x11, out=_w16)
+        j12 = numpy.multiply(_o2, x21, out=_w17)
+        j20 = numpy.multiply(_o0, x02, out=_w9)
+        j21 = numpy.multiply(_o1, x12, out=_w12)
+        j22 = numpy.multiply(_o2, x22, out=_w11)
         return (
-            numpy.broadcast_to(_o0*x00, _status.shape),
-            numpy.broadcast_to(_o1*x10, _status.shape),
-            numpy.broadcast_to(_o2*x20, _status.shape),
-            numpy.broadcast_to(_o0*x01, _status.shape),
-            numpy.broadcast_to(_o1*x11, _status.shape),
-            numpy.broadcast_to(_o2*x21, _status.shape),
-            numpy.broadcast_to(_o0*x02, _status.shape),
-            numpy.broadcast_to(_o1*x12, _status.shape),
-            numpy.broadcast_to(_o2*x22, _status.shape),
-            _status,
+            numpy.broadcast_to(j00, _status.shape), numpy.broadcast_to(j01, _status.shape), numpy.broadcast_to(j02, _status.shape), numpy.broadcast_to(j10, _status.shape), numpy.broadcast_to(j11, _status.shape), numpy.broadcast_to(j12, _status.shape), numpy.broadcast_to(j20, _status.shape), numpy.broadcast_to(j21, _status.shape), numpy.broadcast_to(j22, _status.shape), _status,
         )

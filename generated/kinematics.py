@@ -188,7 +188,11 @@ def direct_kinematics_margin(rx: Real, ry: Real, rz: Real, L: Real) -> Real:
     return -_x0*_x4 - _x0*_x5 - _x1*_x2 - _x1*_x3 + 4*_x1*_x6 - _x2*_x5 - _x3*_x4 + 4*_x4*_x6 + 4*_x5*_x6 - 2
 
 
-def checked_inverse_kinematics(px: Real, py: Real, pz: Real, L: Real, s_x: Real, s_y: Real, s_z: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+CHECKED_INVERSE_KINEMATICS_ROWS = 9
+"""Rows of the scratch array `work` of checked_inverse_kinematics."""
+
+
+def checked_inverse_kinematics(px: Real, py: Real, pz: Real, L: Real, s_x: Real, s_y: Real, s_z: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """Joint values rho of the tool point p, eq. (3), checked; in C on the branch s = (+1, +1, +1).
 
     Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_inverse_kinematics.
@@ -201,6 +205,7 @@ def checked_inverse_kinematics(px: Real, py: Real, pz: Real, L: Real, s_x: Real,
         s_x: configuration indices, +1 or -1 each (s[0])
         s_y: configuration indices, +1 or -1 each (s[1])
         s_z: configuration indices, +1 or -1 each (s[2])
+        work: scratch rows (CHECKED_INVERSE_KINEMATICS_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (rho_x, rho_y, rho_z, status): joint values.
@@ -212,45 +217,88 @@ def checked_inverse_kinematics(px: Real, py: Real, pz: Real, L: Real, s_x: Real,
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(px, py, pz, L, s_x, s_y, s_z).shape, dtype=numpy.int8)
+        if work is None:
+            work = numpy.empty((CHECKED_INVERSE_KINEMATICS_ROWS,) + _status.shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, = work[:CHECKED_INVERSE_KINEMATICS_ROWS]
+        _b0, _b1, _b2, _b3, _b4, _b5, = numpy.empty((6,) + _status.shape, dtype=numpy.bool_)
         # p finite, 0 < L <= MAX_LENGTH
-        _failed = numpy.logical_not((L <= MAX_LENGTH) & (L > 0) & (abs(L) <= LARGEST_DOUBLE) & (abs(px) <= LARGEST_DOUBLE) & (abs(py) <= LARGEST_DOUBLE) & (abs(pz) <= LARGEST_DOUBLE))
+        _failed = numpy.less_equal(L, MAX_LENGTH, out=_b0)
+        numpy.greater(L, 0, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.absolute(L, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.absolute(px, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b3)
+        numpy.logical_and(_failed, _b3, out=_failed)
+        numpy.absolute(py, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b4)
+        numpy.logical_and(_failed, _b4, out=_failed)
+        numpy.absolute(pz, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b5)
+        numpy.logical_and(_failed, _b5, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # eq. (3) is homogeneous: solved at the unit point p / L
-        _t1_0_0 = 1/L
-        ux = _t1_0_0*px
-        uy = _t1_0_0*py
-        uz = _t1_0_0*pz
-        del _t1_0_0
+        _t1_0_0 = numpy.divide(1, L, out=_w0)
+        ux = numpy.multiply(_t1_0_0, px, out=_w1)
+        uy = numpy.multiply(_t1_0_0, py, out=_w2)
+        uz = numpy.multiply(_t1_0_0, pz, out=_w3)
         # eq. (3): the radicands over L^2, cos^2 of the angle between each bar and its axis
-        _t2_0_0 = uy**2
-        _t2_0_1 = uz**2 - 1
-        _t2_0_2 = ux**2
-        mx = -_t2_0_0 - _t2_0_1
-        my = -_t2_0_1 - _t2_0_2
-        del _t2_0_1
-        mz = -_t2_0_0 - _t2_0_2 + 1
-        del _t2_0_0, _t2_0_2
+        _t2_0_0 = numpy.square(uy, out=_w0)
+        _t2_0_1 = numpy.square(uz, out=_w4)
+        numpy.subtract(_t2_0_1, 1, out=_t2_0_1)
+        _t2_0_2 = numpy.square(ux, out=_w5)
+        numpy.negative(_t2_0_0, out=_w7)
+        mx = numpy.subtract(_w7, _t2_0_1, out=_w6)
+        numpy.negative(_t2_0_1, out=_w8)
+        my = numpy.subtract(_w8, _t2_0_2, out=_w7)
+        numpy.negative(_t2_0_0, out=_w8)
+        mz = numpy.subtract(_w8, _t2_0_2, out=_w4)
+        numpy.add(mz, 1, out=mz)
         # eq. (3): p inside the cylinders C_L, every radicand over L^2 >= -tolerance
-        _failed = numpy.logical_not((mx >= -SINGULAR_TOLERANCE) & (my >= -SINGULAR_TOLERANCE) & (mz >= -SINGULAR_TOLERANCE))
+        _failed = numpy.greater_equal(mx, -SINGULAR_TOLERANCE, out=_b0)
+        numpy.greater_equal(my, -SINGULAR_TOLERANCE, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.greater_equal(mz, -SINGULAR_TOLERANCE, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = OUTSIDE_WORKSPACE
         # eq. (3): every radicand over L^2 > tolerance, no bar orthogonal to its axis
-        _failed = numpy.logical_not((mx > SINGULAR_TOLERANCE) & (my > SINGULAR_TOLERANCE) & (mz > SINGULAR_TOLERANCE))
+        _failed = numpy.greater(mx, SINGULAR_TOLERANCE, out=_b0)
+        numpy.greater(my, SINGULAR_TOLERANCE, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.greater(mz, SINGULAR_TOLERANCE, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = SERIAL_SINGULARITY
-        del _failed
 
         # Output terms
+        rho_x = numpy.sqrt(mx, out=_w5)
+        numpy.multiply(rho_x, s_x, out=rho_x)
+        numpy.add(rho_x, ux, out=rho_x)
+        numpy.multiply(L, rho_x, out=rho_x)
+        rho_y = numpy.sqrt(my, out=_w1)
+        numpy.multiply(rho_y, s_y, out=rho_y)
+        numpy.add(rho_y, uy, out=rho_y)
+        numpy.multiply(L, rho_y, out=rho_y)
+        rho_z = numpy.sqrt(mz, out=_w2)
+        numpy.multiply(rho_z, s_z, out=rho_z)
+        numpy.add(rho_z, uz, out=rho_z)
+        numpy.multiply(L, rho_z, out=rho_z)
         return (
-            numpy.broadcast_to(L*(numpy.sqrt(mx)*s_x + ux), _status.shape),
-            numpy.broadcast_to(L*(numpy.sqrt(my)*s_y + uy), _status.shape),
-            numpy.broadcast_to(L*(numpy.sqrt(mz)*s_z + uz), _status.shape),
-            _status,
+            numpy.broadcast_to(rho_x, _status.shape), numpy.broadcast_to(rho_y, _status.shape), numpy.broadcast_to(rho_z, _status.shape), _status,
         )
 
 
-def checked_direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+CHECKED_DIRECT_KINEMATICS_ROWS = 12
+"""Rows of the scratch array `work` of checked_direct_kinematics."""
+
+
+def checked_direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """Tool point p of the joint values rho, eq. (4), checked; in C in the assembly mode m = -1 of the isotropic point.
 
     Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_direct_kinematics.
@@ -261,6 +309,7 @@ def checked_direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real) ->
         rz: joint values (rho_x, rho_y, rho_z), SMALLEST_JOINT L <= rho_i <= 2L (eq. 2) (rho[2])
         L: link length, 0 < L <= MAX_LENGTH
         m: assembly mode, -1 (below the plane through the joint centres) or +1
+        work: scratch rows (CHECKED_DIRECT_KINEMATICS_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (px, py, pz, status): tool point.
@@ -268,24 +317,66 @@ def checked_direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real) ->
         the outputs are meaningful only where status is 0.
     """
 
-    # Total ops: 92
+    # Total ops: 93
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(rx, ry, rz, L, m).shape, dtype=numpy.int8)
+        if work is None:
+            work = numpy.empty((CHECKED_DIRECT_KINEMATICS_ROWS,) + _status.shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, _w9, _w10, _w11, = work[:CHECKED_DIRECT_KINEMATICS_ROWS]
+        _b0, _b1, _b2, _b3, _b4, _b5, _b6, _b7, _b8, = numpy.empty((9,) + _status.shape, dtype=numpy.bool_)
         # rho finite, 0 < L <= MAX_LENGTH
-        _failed = numpy.logical_not((L <= MAX_LENGTH) & (L > 0) & (abs(L) <= LARGEST_DOUBLE) & (abs(rx) <= LARGEST_DOUBLE) & (abs(ry) <= LARGEST_DOUBLE) & (abs(rz) <= LARGEST_DOUBLE))
+        _failed = numpy.less_equal(L, MAX_LENGTH, out=_b0)
+        numpy.greater(L, 0, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.absolute(L, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.absolute(rx, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b3)
+        numpy.logical_and(_failed, _b3, out=_failed)
+        numpy.absolute(ry, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b4)
+        numpy.logical_and(_failed, _b4, out=_failed)
+        numpy.absolute(rz, out=_w0)
+        numpy.less_equal(_w0, LARGEST_DOUBLE, out=_b5)
+        numpy.logical_and(_failed, _b5, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # eq. (2): SMALLEST_JOINT L <= rho_i <= 2L
-        _failed = numpy.logical_not((rx > 0) & (ry > 0) & (rz > 0) & (rx >= L*SMALLEST_JOINT) & (ry >= L*SMALLEST_JOINT) & (rz >= L*SMALLEST_JOINT) & (rx <= 2*L) & (ry <= 2*L) & (rz <= 2*L))
+        _failed = numpy.greater(rx, 0, out=_b0)
+        numpy.greater(ry, 0, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.greater(rz, 0, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.multiply(L, SMALLEST_JOINT, out=_w0)
+        numpy.greater_equal(rx, _w0, out=_b3)
+        numpy.logical_and(_failed, _b3, out=_failed)
+        numpy.multiply(L, SMALLEST_JOINT, out=_w0)
+        numpy.greater_equal(ry, _w0, out=_b4)
+        numpy.logical_and(_failed, _b4, out=_failed)
+        numpy.multiply(L, SMALLEST_JOINT, out=_w0)
+        numpy.greater_equal(rz, _w0, out=_b5)
+        numpy.logical_and(_failed, _b5, out=_failed)
+        numpy.multiply(2, L, out=_w0)
+        numpy.less_equal(rx, _w0, out=_b6)
+        numpy.logical_and(_failed, _b6, out=_failed)
+        numpy.multiply(2, L, out=_w0)
+        numpy.less_equal(ry, _w0, out=_b7)
+        numpy.logical_and(_failed, _b7, out=_failed)
+        numpy.multiply(2, L, out=_w0)
+        numpy.less_equal(rz, _w0, out=_b8)
+        numpy.logical_and(_failed, _b8, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # lengths scaled by a power of two: exact, L in [1/2, 1)
         scale = numpy.ldexp(1.0, -numpy.frexp(L)[1])
-        jx = rx*scale
-        jy = ry*scale
-        jz = rz*scale
-        length = L*scale
+        jx = numpy.multiply(rx, scale, out=_w0)
+        jy = numpy.multiply(ry, scale, out=_w1)
+        jz = numpy.multiply(rz, scale, out=_w2)
+        length = numpy.multiply(L, scale, out=_w3)
         # eq. (4): (B^2 - 4AC)/B = e3 - e2 (e1 - 4 L^2) in the a_i = rho_i^2 (compensated)
         _dd_disc_0 = _two_product(jz, jz)
         _dd_disc_1 = _two_product(jx, jx)
@@ -295,55 +386,71 @@ def checked_direct_kinematics(rx: Real, ry: Real, rz: Real, L: Real, m: Real) ->
         _dd_disc_5 = _dd_mul(_dd_disc_0, _dd_disc_1)
         _dd_disc_6 = _dd_mul(_dd_disc_0, _dd_disc_2)
         _dd_disc_7 = _dd_add(_dd_disc_3, _dd_disc_5)
-        del _dd_disc_3, _dd_disc_5
         _dd_disc_8 = _dd_add(_dd_disc_7, _dd_disc_6)
-        del _dd_disc_6, _dd_disc_7
         _dd_disc_9 = _two_product(length, length)
-        del length
         _dd_disc_10 = _dd_scale(_dd_disc_9, -4)
-        del _dd_disc_9
         _dd_disc_11 = _dd_add(_dd_disc_0, _dd_disc_1)
-        del _dd_disc_0, _dd_disc_1
         _dd_disc_12 = _dd_add(_dd_disc_11, _dd_disc_2)
-        del _dd_disc_11, _dd_disc_2
         _dd_disc_13 = _dd_add(_dd_disc_12, _dd_disc_10)
-        del _dd_disc_10, _dd_disc_12
         _dd_disc_14 = _dd_mul(_dd_disc_8, _dd_disc_13)
-        del _dd_disc_13, _dd_disc_8
         _dd_disc_15 = _dd_scale(_dd_disc_14, -1)
-        del _dd_disc_14
         _dd_disc_16 = _dd_add(_dd_disc_4, _dd_disc_15)
-        del _dd_disc_15, _dd_disc_4
-        disc = _dd_disc_16[0] + _dd_disc_16[1]
-        del _dd_disc_16
+        disc = numpy.add(_dd_disc_16[0], _dd_disc_16[1], out=_w3)
         # eq. (4): rho in the region R_L, B^2 >= 4AC
-        _failed = numpy.logical_not((disc >= 0))
+        _failed = numpy.greater_equal(disc, 0, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = OUTSIDE_WORKSPACE
         # eq. (4): t = (-B + m sqrt(B^2 - 4AC))/(2A) = (m root - 1)/(2T), root = sqrt(B^2 - 4AC)/B, T = A/B
-        root = numpy.sqrt(disc)/(jx*jy*jz)
-        del disc
-        T = 1/jz**2 + 1/jy**2 + 1/jx**2
-        t = (1/2)*(m*root - 1)/T
-        ax = (1/2)*jx + t/jx
-        ay = (1/2)*jy + t/jy
-        az = (1/2)*jz + t/jz
-        del t
+        root = numpy.sqrt(disc, out=_w4)
+        numpy.multiply(jx, jy, out=_w5)
+        numpy.multiply(_w5, jz, out=_w5)
+        numpy.divide(root, _w5, out=root)
+        T = numpy.square(jz, out=_w3)
+        numpy.divide(1, T, out=T)
+        numpy.square(jy, out=_w5)
+        numpy.divide(1, _w5, out=_w5)
+        numpy.add(T, _w5, out=T)
+        numpy.square(jx, out=_w6)
+        numpy.divide(1, _w6, out=_w6)
+        numpy.add(T, _w6, out=T)
+        t = numpy.multiply(m, root, out=_w5)
+        numpy.subtract(t, 1, out=t)
+        numpy.multiply(1 / 2, t, out=t)
+        numpy.divide(t, T, out=t)
+        ax = numpy.multiply(1 / 2, jx, out=_w6)
+        numpy.divide(t, jx, out=_w7)
+        numpy.add(ax, _w7, out=ax)
+        ay = numpy.multiply(1 / 2, jy, out=_w7)
+        numpy.divide(t, jy, out=_w8)
+        numpy.add(ay, _w8, out=ay)
+        az = numpy.multiply(1 / 2, jz, out=_w8)
+        numpy.divide(t, jz, out=_w9)
+        numpy.add(az, _w9, out=az)
         # eq. (6) at the solution: det J^-1 = m rho_x rho_y rho_z root / (2 prod(p_i - rho_i)), by eq4-index-m
-        det = (1/2)*jx*jy*jz*m*root/((ax - jx)*(ay - jy)*(az - jz))
-        del jx, jy, jz, root
+        det = numpy.multiply(1 / 2, jx, out=_w5)
+        numpy.multiply(det, jy, out=det)
+        numpy.multiply(det, jz, out=det)
+        numpy.multiply(det, m, out=det)
+        numpy.multiply(det, root, out=det)
+        numpy.subtract(ax, jx, out=_w9)
+        numpy.subtract(ay, jy, out=_w10)
+        numpy.multiply(_w9, _w10, out=_w9)
+        numpy.subtract(az, jz, out=_w11)
+        numpy.multiply(_w9, _w11, out=_w9)
+        numpy.divide(det, _w9, out=det)
         # eq. (6): |det J^-1| at the solution > tolerance
-        _failed = numpy.logical_not((abs(det) > SINGULAR_TOLERANCE))
-        del det
+        numpy.absolute(det, out=_w4)
+        _failed = numpy.greater(_w4, SINGULAR_TOLERANCE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = PARALLEL_SINGULARITY
-        del _failed
 
         # Output terms
-        _o0 = 1/scale
+        _o0 = numpy.divide(1, scale, out=_w5)
+        px = numpy.multiply(_o0, ax, out=_w4)
+        py = numpy.multiply(_o0, ay, out=_w6)
+        pz = numpy.multiply(_o0, az, out=_w7)
         return (
-            numpy.broadcast_to(_o0*ax, _status.shape),
-            numpy.broadcast_to(_o0*ay, _status.shape),
-            numpy.broadcast_to(_o0*az, _status.shape),
-            _status,
+            numpy.broadcast_to(px, _status.shape), numpy.broadcast_to(py, _status.shape), numpy.broadcast_to(pz, _status.shape), _status,
         )

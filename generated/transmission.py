@@ -329,7 +329,11 @@ def transmission_factors_from_roots(sigma1: Real, sigma2: Real, c3: Real) -> tup
     )
 
 
-def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+CHECKED_TRANSMISSION_FACTORS_ROWS = 35
+"""Rows of the scratch array `work` of checked_transmission_factors."""
+
+
+def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """Velocity transmission factors at the pose (p, rho), ascending: the singular values of J (Section 4.3), checked.
 
     Vectorised over 1-D arrays of one length (scalars broadcast); the C target's orthoglide_transmission_factors.
@@ -341,6 +345,7 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
         rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
         ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
         rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+        work: scratch rows (CHECKED_TRANSMISSION_FACTORS_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (lambda_min, lambda_mid, lambda_max, status): the factors, ascending.
@@ -352,20 +357,45 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
 
     with numpy.errstate(all="ignore"):  # a point that fails a check may compute inf or NaN: its status says so
         _status = numpy.zeros(numpy.broadcast(px, py, pz, rx, ry, rz).shape, dtype=numpy.int8)
-        px = numpy.array(numpy.broadcast_to(px, _status.shape), dtype=float)
-        py = numpy.array(numpy.broadcast_to(py, _status.shape), dtype=float)
-        pz = numpy.array(numpy.broadcast_to(pz, _status.shape), dtype=float)
-        rx = numpy.array(numpy.broadcast_to(rx, _status.shape), dtype=float)
-        ry = numpy.array(numpy.broadcast_to(ry, _status.shape), dtype=float)
-        rz = numpy.array(numpy.broadcast_to(rz, _status.shape), dtype=float)
+        if work is None:
+            work = numpy.empty((CHECKED_TRANSMISSION_FACTORS_ROWS,) + _status.shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, _w9, _w10, _w11, _w12, _w13, _w14, _w15, _w16, _w17, _w18, _w19, _w20, _w21, _w22, _w23, _w24, _w25, _w26, _w27, _w28, _w29, _w30, _w31, _w32, _w33, _w34, = work[:CHECKED_TRANSMISSION_FACTORS_ROWS]
+        _b0, _b1, _b2, = numpy.empty((3,) + _status.shape, dtype=numpy.bool_)
+        numpy.positive(px, out=_w0)
+        px = _w0
+        numpy.positive(py, out=_w1)
+        py = _w1
+        numpy.positive(pz, out=_w2)
+        pz = _w2
+        numpy.positive(rx, out=_w3)
+        rx = _w3
+        numpy.positive(ry, out=_w4)
+        ry = _w4
+        numpy.positive(rz, out=_w5)
+        rz = _w5
         # the size of the pose: the magnitudes of its coordinates summed
-        size = abs(px) + abs(py) + abs(pz) + abs(rx) + abs(ry) + abs(rz)
+        size = numpy.absolute(px, out=_w6)
+        numpy.absolute(py, out=_w7)
+        numpy.add(size, _w7, out=size)
+        numpy.absolute(pz, out=_w8)
+        numpy.add(size, _w8, out=size)
+        numpy.absolute(rx, out=_w9)
+        numpy.add(size, _w9, out=size)
+        numpy.absolute(ry, out=_w10)
+        numpy.add(size, _w10, out=size)
+        numpy.absolute(rz, out=_w11)
+        numpy.add(size, _w11, out=size)
         # p and rho finite
-        _failed = numpy.logical_not((size <= LARGEST_DOUBLE))
+        _failed = numpy.less_equal(size, LARGEST_DOUBLE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = INVALID_INPUT
         # a pose beyond [1/SCALE_RANGE, SCALE_RANGE] rescaled by a power of two (exact; J^-1, J and the factors do not change)
-        _i = numpy.flatnonzero(((size > SCALE_RANGE) | (SCALE_RANGE*size < 1)))
+        numpy.greater(size, SCALE_RANGE, out=_b1)
+        numpy.multiply(SCALE_RANGE, size, out=_w7)
+        numpy.less(_w7, 1, out=_b2)
+        numpy.logical_or(_b1, _b2, out=_b1)
+        _i = numpy.flatnonzero(_b1)
         if _i.size:
             _px_i = px[_i]
             _py_i = py[_i]
@@ -387,41 +417,65 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             rx[_i] = _rx_i
             ry[_i] = _ry_i
             rz[_i] = _rz_i
-        del size
         # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
-        dx = px - rx
-        dy = py - ry
-        dz = pz - rz
-        dyz = dy*dz
-        inv = 1/(dx*dyz)
-        _t3_3_0 = dx*inv
-        ux = dyz*inv
-        del dyz
-        uy = _t3_3_0*dz
-        del dz
-        uz = _t3_3_0*dy
-        del _t3_3_0, dy
+        dx = numpy.subtract(px, rx, out=_w6)
+        dy = numpy.subtract(py, ry, out=_w7)
+        dz = numpy.subtract(pz, rz, out=_w8)
+        dyz = numpy.multiply(dy, dz, out=_w9)
+        inv = numpy.multiply(dx, dyz, out=_w10)
+        numpy.divide(1, inv, out=inv)
+        _t3_3_0 = numpy.multiply(dx, inv, out=_w11)
+        ux = numpy.multiply(dyz, inv, out=_w12)
+        uy = numpy.multiply(_t3_3_0, dz, out=_w9)
+        uz = numpy.multiply(_t3_3_0, dy, out=_w8)
         # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
-        qx = px**2
-        qy = py**2
-        qz = pz**2
-        tan2x = ux**2*(qy + qz)
-        tan2y = uy**2*(qx + qz)
-        tan2z = uz**2*(qx + qy)
+        qx = numpy.square(px, out=_w7)
+        qy = numpy.square(py, out=_w11)
+        qz = numpy.square(pz, out=_w13)
+        tan2x = numpy.square(ux, out=_w14)
+        numpy.add(qy, qz, out=_w15)
+        numpy.multiply(tan2x, _w15, out=tan2x)
+        tan2y = numpy.square(uy, out=_w15)
+        numpy.add(qx, qz, out=_w16)
+        numpy.multiply(tan2y, _w16, out=tan2y)
+        tan2z = numpy.square(uz, out=_w16)
+        numpy.add(qx, qy, out=_w17)
+        numpy.multiply(tan2z, _w17, out=tan2z)
         # eq. (3): cos^2 = 1/(1 + tan^2) of every bar's angle to its axis > tolerance
-        _failed = numpy.logical_not((SINGULAR_TOLERANCE*(tan2x + 1) < 1) & (SINGULAR_TOLERANCE*(tan2y + 1) < 1) & (SINGULAR_TOLERANCE*(tan2z + 1) < 1))
+        numpy.add(tan2x, 1, out=_w17)
+        numpy.multiply(SINGULAR_TOLERANCE, _w17, out=_w17)
+        _failed = numpy.less(_w17, 1, out=_b0)
+        numpy.add(tan2y, 1, out=_w18)
+        numpy.multiply(SINGULAR_TOLERANCE, _w18, out=_w18)
+        numpy.less(_w18, 1, out=_b1)
+        numpy.logical_and(_failed, _b1, out=_failed)
+        numpy.add(tan2z, 1, out=_w18)
+        numpy.multiply(SINGULAR_TOLERANCE, _w18, out=_w18)
+        numpy.less(_w18, 1, out=_b2)
+        numpy.logical_and(_failed, _b2, out=_failed)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = SERIAL_SINGULARITY
         # eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes
-        _t6_0_0 = dx*ry*rz
-        del dx
-        _t6_0_1 = py*rz
-        _t6_0_2 = pz*ry
-        num = _t6_0_0 + rx*(_t6_0_1 + _t6_0_2)
-        num_scale = (abs(_t6_0_1) + abs(_t6_0_2))*abs(rx) + abs(_t6_0_0)
-        del _t6_0_0, _t6_0_1, _t6_0_2
+        _t6_0_0 = numpy.multiply(dx, ry, out=_w17)
+        numpy.multiply(_t6_0_0, rz, out=_t6_0_0)
+        _t6_0_1 = numpy.multiply(py, rz, out=_w6)
+        _t6_0_2 = numpy.multiply(pz, ry, out=_w18)
+        num = numpy.add(_t6_0_1, _t6_0_2, out=_w19)
+        numpy.multiply(rx, num, out=num)
+        numpy.add(_t6_0_0, num, out=num)
+        num_scale = numpy.absolute(_t6_0_1, out=_w20)
+        numpy.absolute(_t6_0_2, out=_w21)
+        numpy.add(num_scale, _w21, out=num_scale)
+        numpy.absolute(rx, out=_w22)
+        numpy.multiply(num_scale, _w22, out=num_scale)
+        numpy.absolute(_t6_0_0, out=_w23)
+        numpy.add(num_scale, _w23, out=num_scale)
         # where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps
-        _i = numpy.flatnonzero((abs(num) < CANCELLATION_LIMIT*num_scale))
+        numpy.absolute(num, out=_w18)
+        numpy.multiply(CANCELLATION_LIMIT, num_scale, out=_w6)
+        numpy.less(_w18, _w6, out=_b1)
+        _i = numpy.flatnonzero(_b1)
         if _i.size:
             _num_i = num[_i]
             _num_scale_i = num_scale[_i]
@@ -445,143 +499,273 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _dd_num_10 = _dd_add(_dd_num_9, _dd_num_7)
             _num_i = _dd_num_10[0] + _dd_num_10[1]
             num[_i] = _num_i
-        del num_scale
         # eq. (6): det J^-1
-        det = inv*num
-        del inv, num
+        det = numpy.multiply(inv, num, out=_w20)
         # eq. (6): |det J^-1| > tolerance
-        _failed = numpy.logical_not((abs(det) > SINGULAR_TOLERANCE))
+        numpy.absolute(det, out=_w19)
+        _failed = numpy.greater(_w19, SINGULAR_TOLERANCE, out=_b0)
+        numpy.logical_not(_failed, out=_failed)
         if _failed.any():
             _status[_failed & (_status == 0)] = PARALLEL_SINGULARITY
-        del _failed
         # M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest
-        tan2_sum = tan2x + tan2y + tan2z
+        tan2_sum = numpy.add(tan2x, tan2y, out=_w19)
+        numpy.add(tan2_sum, tan2z, out=tan2_sum)
         # the deviator B: M = (trace/3) I + B
-        mean = (1/3)*tan2_sum
-        del tan2_sum
-        b0 = -mean + tan2x
-        del tan2x
-        b1 = -mean + tan2y
-        del tan2y
-        b2 = -mean + tan2z
-        del tan2z
-        m01 = px*uy + ux*(py + qz*uy)
-        del qz
-        m02 = px*uz + ux*(pz + qy*uz)
-        del qy
-        m12 = py*uz + uy*(pz + qx*uz)
-        del qx
+        mean = numpy.multiply(1 / 3, tan2_sum, out=_w10)
+        b0 = numpy.subtract(tan2x, mean, out=_w19)
+        b1 = numpy.subtract(tan2y, mean, out=_w14)
+        b2 = numpy.subtract(tan2z, mean, out=_w15)
+        m01 = numpy.multiply(px, uy, out=_w16)
+        numpy.multiply(qz, uy, out=_w18)
+        numpy.add(py, _w18, out=_w18)
+        numpy.multiply(ux, _w18, out=_w18)
+        numpy.add(m01, _w18, out=m01)
+        m02 = numpy.multiply(px, uz, out=_w13)
+        numpy.multiply(qy, uz, out=_w18)
+        numpy.add(pz, _w18, out=_w18)
+        numpy.multiply(ux, _w18, out=_w18)
+        numpy.add(m02, _w18, out=m02)
+        m12 = numpy.multiply(py, uz, out=_w11)
+        numpy.multiply(qx, uz, out=_w18)
+        numpy.add(pz, _w18, out=_w18)
+        numpy.multiply(uy, _w18, out=_w18)
+        numpy.add(m12, _w18, out=m12)
         # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
-        _t12_0_0 = m01**2
-        _t12_0_1 = m02**2
-        _t12_0_2 = m12**2
-        e00 = _t12_0_0 + _t12_0_1 + b0**2
-        e11 = _t12_0_0 + _t12_0_2 + b1**2
-        del _t12_0_0
-        e22 = _t12_0_1 + _t12_0_2 + b2**2
-        del _t12_0_1, _t12_0_2
-        e01 = -b2*m01 + m02*m12
-        e02 = -b1*m02 + m01*m12
-        e12 = -b0*m12 + m01*m02
-        T2 = e00 + e11 + e22
-        T3 = b0*e00 + b1*e11 + b2*e22 + 2*e01*m01 + 2*e02*m02 + 2*e12*m12
-        h = (1/3)*T2**2
-        w00 = T2*e00 - T3*b0 - h
-        del b0, e00
-        w11 = T2*e11 - T3*b1 - h
-        del b1, e11
-        w22 = T2*e22 - T3*b2 - h
-        del b2, e22, h
-        w01 = T2*e01 - T3*m01
-        del e01, m01
-        w02 = T2*e02 - T3*m02
-        del e02, m02
-        w12 = T2*e12 - T3*m12
-        del e12, m12
-        W2 = w00**2 + 2*w01**2 + 2*w02**2 + w11**2 + 2*w12**2 + w22**2
-        del w00, w01, w02, w11, w12, w22
+        _t12_0_0 = numpy.square(m01, out=_w7)
+        _t12_0_1 = numpy.square(m02, out=_w18)
+        _t12_0_2 = numpy.square(m12, out=_w6)
+        e00 = numpy.add(_t12_0_0, _t12_0_1, out=_w17)
+        numpy.square(b0, out=_w21)
+        numpy.add(e00, _w21, out=e00)
+        e11 = numpy.add(_t12_0_0, _t12_0_2, out=_w21)
+        numpy.square(b1, out=_w22)
+        numpy.add(e11, _w22, out=e11)
+        e22 = numpy.add(_t12_0_1, _t12_0_2, out=_w7)
+        numpy.square(b2, out=_w22)
+        numpy.add(e22, _w22, out=e22)
+        e01 = numpy.multiply(b2, m01, out=_w6)
+        numpy.multiply(m02, m12, out=_w18)
+        numpy.subtract(_w18, e01, out=e01)
+        e02 = numpy.multiply(b1, m02, out=_w18)
+        numpy.multiply(m01, m12, out=_w22)
+        numpy.subtract(_w22, e02, out=e02)
+        e12 = numpy.multiply(b0, m12, out=_w22)
+        numpy.multiply(m01, m02, out=_w23)
+        numpy.subtract(_w23, e12, out=e12)
+        T2 = numpy.add(e00, e11, out=_w23)
+        numpy.add(T2, e22, out=T2)
+        T3 = numpy.multiply(b0, e00, out=_w24)
+        numpy.multiply(b1, e11, out=_w25)
+        numpy.add(T3, _w25, out=T3)
+        numpy.multiply(b2, e22, out=_w26)
+        numpy.add(T3, _w26, out=T3)
+        numpy.multiply(2, e01, out=_w27)
+        numpy.multiply(_w27, m01, out=_w27)
+        numpy.add(T3, _w27, out=T3)
+        numpy.multiply(2, e02, out=_w28)
+        numpy.multiply(_w28, m02, out=_w28)
+        numpy.add(T3, _w28, out=T3)
+        numpy.multiply(2, e12, out=_w29)
+        numpy.multiply(_w29, m12, out=_w29)
+        numpy.add(T3, _w29, out=T3)
+        h = numpy.square(T2, out=_w25)
+        numpy.multiply(1 / 3, h, out=h)
+        w00 = numpy.multiply(T2, e00, out=_w26)
+        numpy.multiply(T3, b0, out=_w27)
+        numpy.subtract(w00, _w27, out=w00)
+        numpy.subtract(w00, h, out=w00)
+        w11 = numpy.multiply(T2, e11, out=_w17)
+        numpy.multiply(T3, b1, out=_w19)
+        numpy.subtract(w11, _w19, out=w11)
+        numpy.subtract(w11, h, out=w11)
+        w22 = numpy.multiply(T2, e22, out=_w21)
+        numpy.multiply(T3, b2, out=_w14)
+        numpy.subtract(w22, _w14, out=w22)
+        numpy.subtract(w22, h, out=w22)
+        w01 = numpy.multiply(T2, e01, out=_w25)
+        numpy.multiply(T3, m01, out=_w7)
+        numpy.subtract(w01, _w7, out=w01)
+        w02 = numpy.multiply(T2, e02, out=_w16)
+        numpy.multiply(T3, m02, out=_w6)
+        numpy.subtract(w02, _w6, out=w02)
+        w12 = numpy.multiply(T2, e12, out=_w13)
+        numpy.multiply(T3, m12, out=_w18)
+        numpy.subtract(w12, _w18, out=w12)
+        W2 = numpy.square(w00, out=_w11)
+        numpy.square(w01, out=_w22)
+        numpy.multiply(2, _w22, out=_w22)
+        numpy.add(W2, _w22, out=W2)
+        numpy.square(w02, out=_w18)
+        numpy.multiply(2, _w18, out=_w18)
+        numpy.add(W2, _w18, out=W2)
+        numpy.square(w11, out=_w6)
+        numpy.add(W2, _w6, out=W2)
+        numpy.square(w12, out=_w7)
+        numpy.multiply(2, _w7, out=_w7)
+        numpy.add(W2, _w7, out=W2)
+        numpy.square(w22, out=_w15)
+        numpy.add(W2, _w15, out=W2)
         # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
-        rt = numpy.sqrt(T2)
-        q = 1/numpy.maximum(TINY, T2**2)
-        _t13_1_0 = numpy.sqrt(6)*q
-        del q
-        x = T3*_t13_1_0*rt
-        y = numpy.sqrt(W2)*_t13_1_0
-        del _t13_1_0
+        rt = numpy.sqrt(T2, out=_w21)
+        q = numpy.square(T2, out=_w13)
+        numpy.maximum(TINY, q, out=q)
+        numpy.divide(1, q, out=q)
+        _t13_1_0 = numpy.multiply(numpy.sqrt(6), q, out=_w17)
+        x = numpy.multiply(T3, _t13_1_0, out=_w13)
+        numpy.multiply(x, rt, out=x)
+        y = numpy.sqrt(W2, out=_w16)
+        numpy.multiply(y, _t13_1_0, out=y)
         # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
-        tri_x0 = abs(x)
-        tri_t = 2*tri_x0 - 1
-        tri_c0 = tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(-tri_t*(tri_t*(9.877998681240881e-08*tri_t - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
-        del tri_t
-        tri_r = 1/(4*tri_c0**2 - 1)
-        tri_c1 = tri_c0 - 1/3*tri_r*(tri_c0*(4*tri_c0**2 - 3) - tri_x0)
-        del tri_x0
-        tri_s0 = tri_r*y*(8*tri_c0*tri_r*(tri_c0 - tri_c1) + 1)
-        del tri_c0, tri_r, y
-        tri_neg = 1.0*(x < 0)
-        del x
+        tri_x0 = numpy.absolute(x, out=_w17)
+        tri_t = numpy.multiply(2, tri_x0, out=_w25)
+        numpy.subtract(tri_t, 1, out=tri_t)
+        numpy.multiply(9.877998681240881e-08, tri_t, out=_w22)
+        numpy.subtract(_w22, 3.4583194781585974e-07, out=_w22)
+        numpy.multiply(tri_t, _w22, out=_w22)
+        numpy.add(_w22, 9.613189169906694e-07, out=_w22)
+        tri_c0 = numpy.multiply(tri_t, _w22, out=_w26)
+        numpy.subtract(3.5475005810254828e-06, tri_c0, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 1.3801225118045621e-05, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 5.494833329547654e-05, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 0.00023364348276825488, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.0011066488313105144, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 0.006431414077896089, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.06582180758001321, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.9396926207859084, out=tri_c0)
+        tri_r = numpy.square(tri_c0, out=_w25)
+        numpy.multiply(4, tri_r, out=tri_r)
+        numpy.subtract(tri_r, 1, out=tri_r)
+        numpy.divide(1, tri_r, out=tri_r)
+        tri_c1 = numpy.multiply(1 / 3, tri_r, out=_w22)
+        numpy.square(tri_c0, out=_w18)
+        numpy.multiply(4, _w18, out=_w18)
+        numpy.subtract(_w18, 3, out=_w18)
+        numpy.multiply(tri_c0, _w18, out=_w18)
+        numpy.subtract(_w18, tri_x0, out=_w18)
+        numpy.multiply(tri_c1, _w18, out=tri_c1)
+        numpy.subtract(tri_c0, tri_c1, out=tri_c1)
+        tri_s0 = numpy.multiply(tri_r, y, out=_w17)
+        numpy.multiply(8, tri_c0, out=_w18)
+        numpy.multiply(_w18, tri_r, out=_w18)
+        numpy.subtract(tri_c0, tri_c1, out=_w6)
+        numpy.multiply(_w18, _w6, out=_w18)
+        numpy.add(_w18, 1, out=_w18)
+        numpy.multiply(tri_s0, _w18, out=tri_s0)
+        tri_neg = numpy.less(x, 0, out=_w16)
         _t14_6_0 = numpy.sqrt(3)
-        cos_theta = (1/2)*_t14_6_0*tri_neg*tri_s0 - 1/2*tri_c1*(tri_neg - 2)
-        sin_theta = (1/2)*_t14_6_0*tri_c1*tri_neg - 1/2*tri_s0*(3*tri_neg - 2)
-        del _t14_6_0, tri_c1, tri_neg, tri_s0
+        cos_theta = numpy.multiply(1 / 2 * _t14_6_0, tri_neg, out=_w13)
+        numpy.multiply(cos_theta, tri_s0, out=cos_theta)
+        numpy.multiply(1 / 2, tri_c1, out=_w25)
+        numpy.subtract(tri_neg, 2, out=_w26)
+        numpy.multiply(_w25, _w26, out=_w25)
+        numpy.subtract(cos_theta, _w25, out=cos_theta)
+        sin_theta = numpy.multiply(1 / 2 * _t14_6_0, tri_c1, out=_w25)
+        numpy.multiply(sin_theta, tri_neg, out=sin_theta)
+        numpy.multiply(1 / 2, tri_s0, out=_w26)
+        numpy.multiply(3, tri_neg, out=_w18)
+        numpy.subtract(_w18, 2, out=_w18)
+        numpy.multiply(_w26, _w18, out=_w26)
+        numpy.subtract(sin_theta, _w26, out=sin_theta)
         # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
-        t = (1/3)*numpy.sqrt(6)*rt
-        del rt
-        largest = cos_theta*t + mean
-        del cos_theta, mean
+        t = numpy.multiply(1 / 3 * numpy.sqrt(6), rt, out=_w17)
+        largest = numpy.multiply(cos_theta, t, out=_w21)
+        numpy.add(largest, mean, out=largest)
         # c2 = ||C||_F^2, C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): the squared 2x2 minors summed (no cancellation)
-        _t16_0_0 = py*rz
-        _t16_0_1 = pz*ry
-        _t16_0_2 = px*rz
-        _t16_0_3 = px*ry
-        _t16_0_4 = pz*rx
-        _t16_0_5 = py*rx
-        x00 = -_t16_0_0 - _t16_0_1 + ry*rz
+        _t16_0_0 = numpy.multiply(py, rz, out=_w10)
+        _t16_0_1 = numpy.multiply(pz, ry, out=_w13)
+        _t16_0_2 = numpy.multiply(px, rz, out=_w16)
+        _t16_0_3 = numpy.multiply(px, ry, out=_w22)
+        _t16_0_4 = numpy.multiply(pz, rx, out=_w26)
+        _t16_0_5 = numpy.multiply(py, rx, out=_w18)
+        numpy.negative(_t16_0_0, out=_w7)
+        x00 = numpy.subtract(_w7, _t16_0_1, out=_w6)
+        numpy.multiply(ry, rz, out=_w15)
+        numpy.add(x00, _w15, out=x00)
         x01 = _t16_0_2
         x02 = _t16_0_3
         x10 = _t16_0_0
-        del _t16_0_0
-        x11 = -_t16_0_2 - _t16_0_4 + rx*rz
-        del _t16_0_2
+        numpy.negative(_t16_0_2, out=_w15)
+        x11 = numpy.subtract(_w15, _t16_0_4, out=_w7)
+        numpy.multiply(rx, rz, out=_w14)
+        numpy.add(x11, _w14, out=x11)
         x12 = _t16_0_5
         x20 = _t16_0_1
-        del _t16_0_1
         x21 = _t16_0_4
-        del _t16_0_4
-        x22 = -_t16_0_3 - _t16_0_5 + rx*ry
-        del _t16_0_3, _t16_0_5
-        v0 = uy*uz
-        v1 = ux*uz
-        del uz
-        v2 = ux*uy
-        del ux, uy
-        n0 = x00**2 + x01**2 + x02**2
-        n1 = x10**2 + x11**2 + x12**2
-        n2 = x20**2 + x21**2 + x22**2
-        c2 = n0*v0**2 + n1*v1**2 + n2*v2**2
+        numpy.negative(_t16_0_3, out=_w14)
+        x22 = numpy.subtract(_w14, _t16_0_5, out=_w15)
+        numpy.multiply(rx, ry, out=_w19)
+        numpy.add(x22, _w19, out=x22)
+        v0 = numpy.multiply(uy, uz, out=_w14)
+        v1 = numpy.multiply(ux, uz, out=_w19)
+        v2 = numpy.multiply(ux, uy, out=_w8)
+        n0 = numpy.square(x00, out=_w9)
+        numpy.square(x01, out=_w12)
+        numpy.add(n0, _w12, out=n0)
+        numpy.square(x02, out=_w27)
+        numpy.add(n0, _w27, out=n0)
+        n1 = numpy.square(x10, out=_w12)
+        numpy.square(x11, out=_w27)
+        numpy.add(n1, _w27, out=n1)
+        numpy.square(x12, out=_w28)
+        numpy.add(n1, _w28, out=n1)
+        n2 = numpy.square(x20, out=_w27)
+        numpy.square(x21, out=_w28)
+        numpy.add(n2, _w28, out=n2)
+        numpy.square(x22, out=_w29)
+        numpy.add(n2, _w29, out=n2)
+        c2 = numpy.square(v0, out=_w28)
+        numpy.multiply(n0, c2, out=c2)
+        numpy.square(v1, out=_w29)
+        numpy.multiply(n1, _w29, out=_w29)
+        numpy.add(c2, _w29, out=c2)
+        numpy.square(v2, out=_w30)
+        numpy.multiply(n2, _w30, out=_w30)
+        numpy.add(c2, _w30, out=c2)
         # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
-        sigma1 = largest + 1
-        del largest
-        inv_sigma1 = 1/sigma1
-        c3 = det**2
-        p23 = c3*inv_sigma1
-        del c3
-        gap = numpy.sqrt(3)*sin_theta*t
-        del sin_theta, t
-        sigma2_gap = (1/2)*(gap + numpy.sqrt(gap**2 + 4*p23))
-        del gap
-        s23 = inv_sigma1*(c2 - p23)
-        del inv_sigma1
-        disc23 = numpy.maximum(0, -4*p23 + s23**2)
-        del p23
-        root23 = numpy.sqrt(disc23)
-        del disc23
-        sigma2_quad = (1/2)*(root23 + s23)
-        use_quad = 1.0*(root23*sigma1 > 8*s23*sigma2_gap)
-        sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad
-        del sigma2_quad, use_quad
+        sigma1 = numpy.add(largest, 1, out=_w29)
+        inv_sigma1 = numpy.divide(1, sigma1, out=_w21)
+        c3 = numpy.square(det, out=_w30)
+        p23 = numpy.multiply(c3, inv_sigma1, out=_w31)
+        gap = numpy.multiply(numpy.sqrt(3), sin_theta, out=_w30)
+        numpy.multiply(gap, t, out=gap)
+        sigma2_gap = numpy.square(gap, out=_w17)
+        numpy.multiply(4, p23, out=_w25)
+        numpy.add(sigma2_gap, _w25, out=sigma2_gap)
+        numpy.sqrt(sigma2_gap, out=sigma2_gap)
+        numpy.add(gap, sigma2_gap, out=sigma2_gap)
+        numpy.multiply(1 / 2, sigma2_gap, out=sigma2_gap)
+        s23 = numpy.subtract(c2, p23, out=_w30)
+        numpy.multiply(inv_sigma1, s23, out=s23)
+        disc23 = numpy.multiply(-4, p23, out=_w21)
+        numpy.square(s23, out=_w25)
+        numpy.add(disc23, _w25, out=disc23)
+        numpy.maximum(0, disc23, out=disc23)
+        root23 = numpy.sqrt(disc23, out=_w31)
+        sigma2_quad = numpy.add(root23, s23, out=_w21)
+        numpy.multiply(1 / 2, sigma2_quad, out=sigma2_quad)
+        numpy.multiply(root23, sigma1, out=_w32)
+        numpy.multiply(8, s23, out=_w33)
+        numpy.multiply(_w33, sigma2_gap, out=_w33)
+        use_quad = numpy.greater(_w32, _w33, out=_w25)
+        numpy.subtract(use_quad, 1, out=_w33)
+        sigma2 = numpy.multiply(sigma2_gap, _w33, out=_w32)
+        numpy.multiply(sigma2_quad, use_quad, out=_w34)
+        numpy.subtract(_w34, sigma2, out=sigma2)
         # where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
-        _i = numpy.flatnonzero((sigma1 > REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*REPAIR_RATIO*root23))
+        numpy.multiply(REPAIR_RATIO, sigma2_gap, out=_w25)
+        numpy.greater(sigma1, _w25, out=_b0)
+        numpy.multiply(16, s23, out=_w21)
+        numpy.multiply(2 * REPAIR_RATIO, root23, out=_w33)
+        numpy.greater(_w21, _w33, out=_b1)
+        numpy.logical_and(_b0, _b1, out=_b0)
+        _i = numpy.flatnonzero(_b0)
         if _i.size:
             _c2_i = c2[_i]
             _n0_i = n0[_i]
@@ -664,39 +848,37 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _product_i = _adj_largest_i
             _sigma2_i = _product_i/_sigma1_i
             sigma2[_i] = _sigma2_i
-        del _i, c2, n0, n1, n2, root23, s23, sigma2_gap, v0, v1, v2, x00, x01, x02, x10, x11, x12, x20, x21, x22
         # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
-        r1 = numpy.sqrt(sigma1)
-        del sigma1
-        r2 = numpy.sqrt(sigma2)
-        del sigma2
-        absdet = abs(det)
-        del det
-        k12 = 1/(absdet*r1*r2)
-        _t19_2_0 = absdet*k12
-        del absdet
-        _t19_2_1 = r1*r2
-        l0 = _t19_2_0*r2
-        del r2
-        l1 = _t19_2_0*r1
-        del _t19_2_0, r1
-        l2 = _t19_2_1**2*k12
-        del _t19_2_1, k12
-        lo = numpy.minimum(l0, l1)
-        hi = numpy.maximum(l0, l1)
-        del l0, l1
-        mid0 = numpy.minimum(hi, l2)
+        r1 = numpy.sqrt(sigma1, out=_w15)
+        r2 = numpy.sqrt(sigma2, out=_w29)
+        absdet = numpy.absolute(det, out=_w32)
+        k12 = numpy.multiply(absdet, r1, out=_w20)
+        numpy.multiply(k12, r2, out=k12)
+        numpy.divide(1, k12, out=k12)
+        _t19_2_0 = numpy.multiply(absdet, k12, out=_w26)
+        _t19_2_1 = numpy.multiply(r1, r2, out=_w32)
+        l0 = numpy.multiply(_t19_2_0, r2, out=_w13)
+        l1 = numpy.multiply(_t19_2_0, r1, out=_w29)
+        l2 = numpy.square(_t19_2_1, out=_w15)
+        numpy.multiply(l2, k12, out=l2)
+        lo = numpy.minimum(l0, l1, out=_w20)
+        hi = numpy.maximum(l0, l1, out=_w32)
+        mid0 = numpy.minimum(hi, l2, out=_w29)
 
         # Output terms
+        lambda_min = numpy.minimum(lo, mid0, out=_w13)
+        lambda_mid = numpy.maximum(lo, mid0, out=_w26)
+        lambda_max = numpy.maximum(hi, l2, out=_w29)
         return (
-            numpy.broadcast_to(numpy.minimum(lo, mid0), _status.shape),
-            numpy.broadcast_to(numpy.maximum(lo, mid0), _status.shape),
-            numpy.broadcast_to(numpy.maximum(hi, l2), _status.shape),
-            _status,
+            numpy.broadcast_to(lambda_min, _status.shape), numpy.broadcast_to(lambda_mid, _status.shape), numpy.broadcast_to(lambda_max, _status.shape), _status,
         )
 
 
-def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray]:
+TRANSMISSION_FACTORS_KERNEL_ROWS = 29
+"""Rows of the scratch array `work` of transmission_factors_kernel."""
+
+
+def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real, work: numpy.ndarray | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray]:
     """checked_transmission_factors without its checks, for callers that know their poses regular (a workspace scan): the same
     doubles where the checks pass. Vectorised over 1-D arrays of one length.
 
@@ -707,6 +889,7 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
         rx: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[0])
         ry: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[1])
         rz: its joint values (rho_x, rho_y, rho_z), eq. (3) (unchecked: the pose must satisfy eq. (1)) (rho[2])
+        work: scratch rows (TRANSMISSION_FACTORS_KERNEL_ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it
 
     Returns:
         (lambda_min, lambda_mid, lambda_max): the factors, ascending (inf or NaN where a check of the checked form fails).
@@ -715,36 +898,55 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
     # Total ops: 493
 
     with numpy.errstate(all="ignore"):  # inf or NaN at a singular pose, without warnings
+        _shape = numpy.broadcast(px, py, pz, rx, ry, rz).shape
+        if work is None:
+            work = numpy.empty((TRANSMISSION_FACTORS_KERNEL_ROWS,) + _shape)
+        _w0, _w1, _w2, _w3, _w4, _w5, _w6, _w7, _w8, _w9, _w10, _w11, _w12, _w13, _w14, _w15, _w16, _w17, _w18, _w19, _w20, _w21, _w22, _w23, _w24, _w25, _w26, _w27, _w28, = work[:TRANSMISSION_FACTORS_KERNEL_ROWS]
+        _b0, _b1, = numpy.empty((2,) + _shape, dtype=numpy.bool_)
         # eq. (5): row i of J^-1 is u_i (p - rho_i e_i), u_i = 1/(p_i - rho_i), one division
-        dx = px - rx
-        dy = py - ry
-        dz = pz - rz
-        dyz = dy*dz
-        inv = 1/(dx*dyz)
-        _t1_3_0 = dx*inv
-        ux = dyz*inv
-        del dyz
-        uy = _t1_3_0*dz
-        del dz
-        uz = _t1_3_0*dy
-        del _t1_3_0, dy
+        dx = numpy.subtract(px, rx, out=_w0)
+        dy = numpy.subtract(py, ry, out=_w1)
+        dz = numpy.subtract(pz, rz, out=_w2)
+        dyz = numpy.multiply(dy, dz, out=_w3)
+        inv = numpy.multiply(dx, dyz, out=_w4)
+        numpy.divide(1, inv, out=inv)
+        _t1_3_0 = numpy.multiply(dx, inv, out=_w5)
+        ux = numpy.multiply(dyz, inv, out=_w6)
+        uy = numpy.multiply(_t1_3_0, dz, out=_w3)
+        uz = numpy.multiply(_t1_3_0, dy, out=_w2)
         # tan^2 of the angle between bar i and its axis, |p - rho_i e_i|^2 u_i^2 - 1
-        qx = px**2
-        qy = py**2
-        qz = pz**2
-        tan2x = ux**2*(qy + qz)
-        tan2y = uy**2*(qx + qz)
-        tan2z = uz**2*(qx + qy)
+        qx = numpy.square(px, out=_w1)
+        qy = numpy.square(py, out=_w5)
+        qz = numpy.square(pz, out=_w7)
+        tan2x = numpy.square(ux, out=_w8)
+        numpy.add(qy, qz, out=_w9)
+        numpy.multiply(tan2x, _w9, out=tan2x)
+        tan2y = numpy.square(uy, out=_w9)
+        numpy.add(qx, qz, out=_w10)
+        numpy.multiply(tan2y, _w10, out=tan2y)
+        tan2z = numpy.square(uz, out=_w10)
+        numpy.add(qx, qy, out=_w11)
+        numpy.multiply(tan2z, _w11, out=tan2z)
         # eq. (6): the numerator rx ry rz (px/rx + py/ry + pz/rz - 1), and its terms' magnitudes
-        _t3_0_0 = dx*ry*rz
-        del dx
-        _t3_0_1 = py*rz
-        _t3_0_2 = pz*ry
-        num = _t3_0_0 + rx*(_t3_0_1 + _t3_0_2)
-        num_scale = (abs(_t3_0_1) + abs(_t3_0_2))*abs(rx) + abs(_t3_0_0)
-        del _t3_0_0, _t3_0_1, _t3_0_2
+        _t3_0_0 = numpy.multiply(dx, ry, out=_w11)
+        numpy.multiply(_t3_0_0, rz, out=_t3_0_0)
+        _t3_0_1 = numpy.multiply(py, rz, out=_w0)
+        _t3_0_2 = numpy.multiply(pz, ry, out=_w12)
+        num = numpy.add(_t3_0_1, _t3_0_2, out=_w13)
+        numpy.multiply(rx, num, out=num)
+        numpy.add(_t3_0_0, num, out=num)
+        num_scale = numpy.absolute(_t3_0_1, out=_w14)
+        numpy.absolute(_t3_0_2, out=_w15)
+        numpy.add(num_scale, _w15, out=num_scale)
+        numpy.absolute(rx, out=_w16)
+        numpy.multiply(num_scale, _w16, out=num_scale)
+        numpy.absolute(_t3_0_0, out=_w17)
+        numpy.add(num_scale, _w17, out=num_scale)
         # where its terms cancel (near the parallel singularity), the numerator compensated: det J^-1 to a few ulps
-        _i = numpy.flatnonzero((abs(num) < CANCELLATION_LIMIT*num_scale))
+        numpy.absolute(num, out=_w12)
+        numpy.multiply(CANCELLATION_LIMIT, num_scale, out=_w0)
+        numpy.less(_w12, _w0, out=_b0)
+        _i = numpy.flatnonzero(_b0)
         if _i.size:
             _num_i = num[_i]
             _num_scale_i = num_scale[_i]
@@ -768,138 +970,267 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
             _dd_num_10 = _dd_add(_dd_num_9, _dd_num_7)
             _num_i = _dd_num_10[0] + _dd_num_10[1]
             num[_i] = _num_i
-        del num_scale
         # eq. (6): det J^-1
-        det = inv*num
-        del inv, num
+        det = numpy.multiply(inv, num, out=_w14)
         # M = J^-1 J^-T = I + (off-diagonal m_ij) + diag(tan2_i): its eigenvalues are 1 + those of the rest
-        tan2_sum = tan2x + tan2y + tan2z
+        tan2_sum = numpy.add(tan2x, tan2y, out=_w13)
+        numpy.add(tan2_sum, tan2z, out=tan2_sum)
         # the deviator B: M = (trace/3) I + B
-        mean = (1/3)*tan2_sum
-        del tan2_sum
-        b0 = -mean + tan2x
-        del tan2x
-        b1 = -mean + tan2y
-        del tan2y
-        b2 = -mean + tan2z
-        del tan2z
-        m01 = px*uy + ux*(py + qz*uy)
-        del qz
-        m02 = px*uz + ux*(pz + qy*uz)
-        del qy
-        m12 = py*uz + uy*(pz + qx*uz)
-        del qx
+        mean = numpy.multiply(1 / 3, tan2_sum, out=_w4)
+        b0 = numpy.subtract(tan2x, mean, out=_w13)
+        b1 = numpy.subtract(tan2y, mean, out=_w8)
+        b2 = numpy.subtract(tan2z, mean, out=_w9)
+        m01 = numpy.multiply(px, uy, out=_w10)
+        numpy.multiply(qz, uy, out=_w12)
+        numpy.add(py, _w12, out=_w12)
+        numpy.multiply(ux, _w12, out=_w12)
+        numpy.add(m01, _w12, out=m01)
+        m02 = numpy.multiply(px, uz, out=_w7)
+        numpy.multiply(qy, uz, out=_w12)
+        numpy.add(pz, _w12, out=_w12)
+        numpy.multiply(ux, _w12, out=_w12)
+        numpy.add(m02, _w12, out=m02)
+        m12 = numpy.multiply(py, uz, out=_w5)
+        numpy.multiply(qx, uz, out=_w12)
+        numpy.add(pz, _w12, out=_w12)
+        numpy.multiply(uy, _w12, out=_w12)
+        numpy.add(m12, _w12, out=m12)
         # T2 = tr B^2, T3 = tr B^3 from B^2 (B traceless), W = T2 B^2 - T3 B - (T2^2/3) I and W2 = |W|_F^2 = T2^4/6 - T2 T3^2
-        _t8_0_0 = m01**2
-        _t8_0_1 = m02**2
-        _t8_0_2 = m12**2
-        e00 = _t8_0_0 + _t8_0_1 + b0**2
-        e11 = _t8_0_0 + _t8_0_2 + b1**2
-        del _t8_0_0
-        e22 = _t8_0_1 + _t8_0_2 + b2**2
-        del _t8_0_1, _t8_0_2
-        e01 = -b2*m01 + m02*m12
-        e02 = -b1*m02 + m01*m12
-        e12 = -b0*m12 + m01*m02
-        T2 = e00 + e11 + e22
-        T3 = b0*e00 + b1*e11 + b2*e22 + 2*e01*m01 + 2*e02*m02 + 2*e12*m12
-        h = (1/3)*T2**2
-        w00 = T2*e00 - T3*b0 - h
-        del b0, e00
-        w11 = T2*e11 - T3*b1 - h
-        del b1, e11
-        w22 = T2*e22 - T3*b2 - h
-        del b2, e22, h
-        w01 = T2*e01 - T3*m01
-        del e01, m01
-        w02 = T2*e02 - T3*m02
-        del e02, m02
-        w12 = T2*e12 - T3*m12
-        del e12, m12
-        W2 = w00**2 + 2*w01**2 + 2*w02**2 + w11**2 + 2*w12**2 + w22**2
-        del w00, w01, w02, w11, w12, w22
+        _t8_0_0 = numpy.square(m01, out=_w1)
+        _t8_0_1 = numpy.square(m02, out=_w12)
+        _t8_0_2 = numpy.square(m12, out=_w0)
+        e00 = numpy.add(_t8_0_0, _t8_0_1, out=_w11)
+        numpy.square(b0, out=_w15)
+        numpy.add(e00, _w15, out=e00)
+        e11 = numpy.add(_t8_0_0, _t8_0_2, out=_w15)
+        numpy.square(b1, out=_w16)
+        numpy.add(e11, _w16, out=e11)
+        e22 = numpy.add(_t8_0_1, _t8_0_2, out=_w1)
+        numpy.square(b2, out=_w16)
+        numpy.add(e22, _w16, out=e22)
+        e01 = numpy.multiply(b2, m01, out=_w0)
+        numpy.multiply(m02, m12, out=_w12)
+        numpy.subtract(_w12, e01, out=e01)
+        e02 = numpy.multiply(b1, m02, out=_w12)
+        numpy.multiply(m01, m12, out=_w16)
+        numpy.subtract(_w16, e02, out=e02)
+        e12 = numpy.multiply(b0, m12, out=_w16)
+        numpy.multiply(m01, m02, out=_w17)
+        numpy.subtract(_w17, e12, out=e12)
+        T2 = numpy.add(e00, e11, out=_w17)
+        numpy.add(T2, e22, out=T2)
+        T3 = numpy.multiply(b0, e00, out=_w18)
+        numpy.multiply(b1, e11, out=_w19)
+        numpy.add(T3, _w19, out=T3)
+        numpy.multiply(b2, e22, out=_w20)
+        numpy.add(T3, _w20, out=T3)
+        numpy.multiply(2, e01, out=_w21)
+        numpy.multiply(_w21, m01, out=_w21)
+        numpy.add(T3, _w21, out=T3)
+        numpy.multiply(2, e02, out=_w22)
+        numpy.multiply(_w22, m02, out=_w22)
+        numpy.add(T3, _w22, out=T3)
+        numpy.multiply(2, e12, out=_w23)
+        numpy.multiply(_w23, m12, out=_w23)
+        numpy.add(T3, _w23, out=T3)
+        h = numpy.square(T2, out=_w19)
+        numpy.multiply(1 / 3, h, out=h)
+        w00 = numpy.multiply(T2, e00, out=_w20)
+        numpy.multiply(T3, b0, out=_w21)
+        numpy.subtract(w00, _w21, out=w00)
+        numpy.subtract(w00, h, out=w00)
+        w11 = numpy.multiply(T2, e11, out=_w11)
+        numpy.multiply(T3, b1, out=_w13)
+        numpy.subtract(w11, _w13, out=w11)
+        numpy.subtract(w11, h, out=w11)
+        w22 = numpy.multiply(T2, e22, out=_w15)
+        numpy.multiply(T3, b2, out=_w8)
+        numpy.subtract(w22, _w8, out=w22)
+        numpy.subtract(w22, h, out=w22)
+        w01 = numpy.multiply(T2, e01, out=_w19)
+        numpy.multiply(T3, m01, out=_w1)
+        numpy.subtract(w01, _w1, out=w01)
+        w02 = numpy.multiply(T2, e02, out=_w10)
+        numpy.multiply(T3, m02, out=_w0)
+        numpy.subtract(w02, _w0, out=w02)
+        w12 = numpy.multiply(T2, e12, out=_w7)
+        numpy.multiply(T3, m12, out=_w12)
+        numpy.subtract(w12, _w12, out=w12)
+        W2 = numpy.square(w00, out=_w5)
+        numpy.square(w01, out=_w16)
+        numpy.multiply(2, _w16, out=_w16)
+        numpy.add(W2, _w16, out=W2)
+        numpy.square(w02, out=_w12)
+        numpy.multiply(2, _w12, out=_w12)
+        numpy.add(W2, _w12, out=W2)
+        numpy.square(w11, out=_w0)
+        numpy.add(W2, _w0, out=W2)
+        numpy.square(w12, out=_w1)
+        numpy.multiply(2, _w1, out=_w1)
+        numpy.add(W2, _w1, out=W2)
+        numpy.square(w22, out=_w9)
+        numpy.add(W2, _w9, out=W2)
         # cos 3theta = sqrt(6) T3/T2^(3/2) and sin 3theta = sqrt(6 W2)/T2^2 (3theta = atan2(sqrt(W2), sqrt(T2) T3))
-        rt = numpy.sqrt(T2)
-        q = 1/numpy.maximum(TINY, T2**2)
-        _t9_1_0 = numpy.sqrt(6)*q
-        del q
-        x = T3*_t9_1_0*rt
-        y = numpy.sqrt(W2)*_t9_1_0
-        del _t9_1_0
+        rt = numpy.sqrt(T2, out=_w15)
+        q = numpy.square(T2, out=_w7)
+        numpy.maximum(TINY, q, out=q)
+        numpy.divide(1, q, out=q)
+        _t9_1_0 = numpy.multiply(numpy.sqrt(6), q, out=_w11)
+        x = numpy.multiply(T3, _t9_1_0, out=_w7)
+        numpy.multiply(x, rt, out=x)
+        y = numpy.sqrt(W2, out=_w10)
+        numpy.multiply(y, _t9_1_0, out=y)
         # cos and sin of theta, 3 theta = atan2(y, x): a polynomial start, one Newton step, theta = pi/3 - theta0 for x < 0
-        tri_x0 = abs(x)
-        tri_t = 2*tri_x0 - 1
-        tri_c0 = tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(tri_t*(-tri_t*(tri_t*(9.877998681240881e-08*tri_t - 3.4583194781585974e-07) + 9.613189169906694e-07) + 3.5475005810254828e-06) - 1.3801225118045621e-05) + 5.494833329547654e-05) - 0.00023364348276825488) + 0.0011066488313105144) - 0.006431414077896089) + 0.06582180758001321) + 0.9396926207859084
-        del tri_t
-        tri_r = 1/(4*tri_c0**2 - 1)
-        tri_c1 = tri_c0 - 1/3*tri_r*(tri_c0*(4*tri_c0**2 - 3) - tri_x0)
-        del tri_x0
-        tri_s0 = tri_r*y*(8*tri_c0*tri_r*(tri_c0 - tri_c1) + 1)
-        del tri_c0, tri_r, y
-        tri_neg = 1.0*(x < 0)
-        del x
+        tri_x0 = numpy.absolute(x, out=_w11)
+        tri_t = numpy.multiply(2, tri_x0, out=_w19)
+        numpy.subtract(tri_t, 1, out=tri_t)
+        numpy.multiply(9.877998681240881e-08, tri_t, out=_w16)
+        numpy.subtract(_w16, 3.4583194781585974e-07, out=_w16)
+        numpy.multiply(tri_t, _w16, out=_w16)
+        numpy.add(_w16, 9.613189169906694e-07, out=_w16)
+        tri_c0 = numpy.multiply(tri_t, _w16, out=_w20)
+        numpy.subtract(3.5475005810254828e-06, tri_c0, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 1.3801225118045621e-05, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 5.494833329547654e-05, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 0.00023364348276825488, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.0011066488313105144, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.subtract(tri_c0, 0.006431414077896089, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.06582180758001321, out=tri_c0)
+        numpy.multiply(tri_t, tri_c0, out=tri_c0)
+        numpy.add(tri_c0, 0.9396926207859084, out=tri_c0)
+        tri_r = numpy.square(tri_c0, out=_w19)
+        numpy.multiply(4, tri_r, out=tri_r)
+        numpy.subtract(tri_r, 1, out=tri_r)
+        numpy.divide(1, tri_r, out=tri_r)
+        tri_c1 = numpy.multiply(1 / 3, tri_r, out=_w16)
+        numpy.square(tri_c0, out=_w12)
+        numpy.multiply(4, _w12, out=_w12)
+        numpy.subtract(_w12, 3, out=_w12)
+        numpy.multiply(tri_c0, _w12, out=_w12)
+        numpy.subtract(_w12, tri_x0, out=_w12)
+        numpy.multiply(tri_c1, _w12, out=tri_c1)
+        numpy.subtract(tri_c0, tri_c1, out=tri_c1)
+        tri_s0 = numpy.multiply(tri_r, y, out=_w11)
+        numpy.multiply(8, tri_c0, out=_w12)
+        numpy.multiply(_w12, tri_r, out=_w12)
+        numpy.subtract(tri_c0, tri_c1, out=_w0)
+        numpy.multiply(_w12, _w0, out=_w12)
+        numpy.add(_w12, 1, out=_w12)
+        numpy.multiply(tri_s0, _w12, out=tri_s0)
+        tri_neg = numpy.less(x, 0, out=_w10)
         _t10_6_0 = numpy.sqrt(3)
-        cos_theta = (1/2)*_t10_6_0*tri_neg*tri_s0 - 1/2*tri_c1*(tri_neg - 2)
-        sin_theta = (1/2)*_t10_6_0*tri_c1*tri_neg - 1/2*tri_s0*(3*tri_neg - 2)
-        del _t10_6_0, tri_c1, tri_neg, tri_s0
+        cos_theta = numpy.multiply(1 / 2 * _t10_6_0, tri_neg, out=_w7)
+        numpy.multiply(cos_theta, tri_s0, out=cos_theta)
+        numpy.multiply(1 / 2, tri_c1, out=_w19)
+        numpy.subtract(tri_neg, 2, out=_w20)
+        numpy.multiply(_w19, _w20, out=_w19)
+        numpy.subtract(cos_theta, _w19, out=cos_theta)
+        sin_theta = numpy.multiply(1 / 2 * _t10_6_0, tri_c1, out=_w19)
+        numpy.multiply(sin_theta, tri_neg, out=sin_theta)
+        numpy.multiply(1 / 2, tri_s0, out=_w20)
+        numpy.multiply(3, tri_neg, out=_w12)
+        numpy.subtract(_w12, 2, out=_w12)
+        numpy.multiply(_w20, _w12, out=_w20)
+        numpy.subtract(sin_theta, _w20, out=sin_theta)
         # the largest root trace/3 + t cos theta, t = sqrt(2 T2/3)
-        t = (1/3)*numpy.sqrt(6)*rt
-        del rt
-        largest = cos_theta*t + mean
-        del cos_theta, mean
+        t = numpy.multiply(1 / 3 * numpy.sqrt(6), rt, out=_w11)
+        largest = numpy.multiply(cos_theta, t, out=_w15)
+        numpy.add(largest, mean, out=largest)
         # c2 = ||C||_F^2, C = cof(J^-1) = diag(uy uz, ux uz, ux uy) cof(B): the squared 2x2 minors summed (no cancellation)
-        _t12_0_0 = py*rz
-        _t12_0_1 = pz*ry
-        _t12_0_2 = px*rz
-        _t12_0_3 = px*ry
-        _t12_0_4 = pz*rx
-        _t12_0_5 = py*rx
-        x00 = -_t12_0_0 - _t12_0_1 + ry*rz
+        _t12_0_0 = numpy.multiply(py, rz, out=_w4)
+        _t12_0_1 = numpy.multiply(pz, ry, out=_w7)
+        _t12_0_2 = numpy.multiply(px, rz, out=_w10)
+        _t12_0_3 = numpy.multiply(px, ry, out=_w16)
+        _t12_0_4 = numpy.multiply(pz, rx, out=_w20)
+        _t12_0_5 = numpy.multiply(py, rx, out=_w12)
+        numpy.negative(_t12_0_0, out=_w1)
+        x00 = numpy.subtract(_w1, _t12_0_1, out=_w0)
+        numpy.multiply(ry, rz, out=_w9)
+        numpy.add(x00, _w9, out=x00)
         x01 = _t12_0_2
         x02 = _t12_0_3
         x10 = _t12_0_0
-        del _t12_0_0
-        x11 = -_t12_0_2 - _t12_0_4 + rx*rz
-        del _t12_0_2
+        numpy.negative(_t12_0_2, out=_w9)
+        x11 = numpy.subtract(_w9, _t12_0_4, out=_w1)
+        numpy.multiply(rx, rz, out=_w8)
+        numpy.add(x11, _w8, out=x11)
         x12 = _t12_0_5
         x20 = _t12_0_1
-        del _t12_0_1
         x21 = _t12_0_4
-        del _t12_0_4
-        x22 = -_t12_0_3 - _t12_0_5 + rx*ry
-        del _t12_0_3, _t12_0_5
-        v0 = uy*uz
-        v1 = ux*uz
-        del uz
-        v2 = ux*uy
-        del ux, uy
-        n0 = x00**2 + x01**2 + x02**2
-        n1 = x10**2 + x11**2 + x12**2
-        n2 = x20**2 + x21**2 + x22**2
-        c2 = n0*v0**2 + n1*v1**2 + n2*v2**2
+        numpy.negative(_t12_0_3, out=_w8)
+        x22 = numpy.subtract(_w8, _t12_0_5, out=_w9)
+        numpy.multiply(rx, ry, out=_w13)
+        numpy.add(x22, _w13, out=x22)
+        v0 = numpy.multiply(uy, uz, out=_w8)
+        v1 = numpy.multiply(ux, uz, out=_w13)
+        v2 = numpy.multiply(ux, uy, out=_w2)
+        n0 = numpy.square(x00, out=_w3)
+        numpy.square(x01, out=_w6)
+        numpy.add(n0, _w6, out=n0)
+        numpy.square(x02, out=_w21)
+        numpy.add(n0, _w21, out=n0)
+        n1 = numpy.square(x10, out=_w6)
+        numpy.square(x11, out=_w21)
+        numpy.add(n1, _w21, out=n1)
+        numpy.square(x12, out=_w22)
+        numpy.add(n1, _w22, out=n1)
+        n2 = numpy.square(x20, out=_w21)
+        numpy.square(x21, out=_w22)
+        numpy.add(n2, _w22, out=n2)
+        numpy.square(x22, out=_w23)
+        numpy.add(n2, _w23, out=n2)
+        c2 = numpy.square(v0, out=_w22)
+        numpy.multiply(n0, c2, out=c2)
+        numpy.square(v1, out=_w23)
+        numpy.multiply(n1, _w23, out=_w23)
+        numpy.add(c2, _w23, out=c2)
+        numpy.square(v2, out=_w24)
+        numpy.multiply(n2, _w24, out=_w24)
+        numpy.add(c2, _w24, out=c2)
         # sigma2 from the gap g = sqrt(3) t sin theta = sigma2 - sigma3, or from sigma2 + sigma3 = (c2 - c3/sigma1)/sigma1: the one of smaller error, sigma1/sigma2 against 16 (sigma2 + sigma3)/(2 (sigma2 - sigma3)), selected without a branch (exact: a 1 + b 0 = a for finite a, b); sigma2 sigma3 = c3/sigma1
-        sigma1 = largest + 1
-        del largest
-        inv_sigma1 = 1/sigma1
-        c3 = det**2
-        p23 = c3*inv_sigma1
-        del c3
-        gap = numpy.sqrt(3)*sin_theta*t
-        del sin_theta, t
-        sigma2_gap = (1/2)*(gap + numpy.sqrt(gap**2 + 4*p23))
-        del gap
-        s23 = inv_sigma1*(c2 - p23)
-        del inv_sigma1
-        disc23 = numpy.maximum(0, -4*p23 + s23**2)
-        del p23
-        root23 = numpy.sqrt(disc23)
-        del disc23
-        sigma2_quad = (1/2)*(root23 + s23)
-        use_quad = 1.0*(root23*sigma1 > 8*s23*sigma2_gap)
-        sigma2 = -sigma2_gap*(use_quad - 1) + sigma2_quad*use_quad
-        del sigma2_quad, use_quad
+        sigma1 = numpy.add(largest, 1, out=_w23)
+        inv_sigma1 = numpy.divide(1, sigma1, out=_w15)
+        c3 = numpy.square(det, out=_w24)
+        p23 = numpy.multiply(c3, inv_sigma1, out=_w25)
+        gap = numpy.multiply(numpy.sqrt(3), sin_theta, out=_w24)
+        numpy.multiply(gap, t, out=gap)
+        sigma2_gap = numpy.square(gap, out=_w11)
+        numpy.multiply(4, p23, out=_w19)
+        numpy.add(sigma2_gap, _w19, out=sigma2_gap)
+        numpy.sqrt(sigma2_gap, out=sigma2_gap)
+        numpy.add(gap, sigma2_gap, out=sigma2_gap)
+        numpy.multiply(1 / 2, sigma2_gap, out=sigma2_gap)
+        s23 = numpy.subtract(c2, p23, out=_w24)
+        numpy.multiply(inv_sigma1, s23, out=s23)
+        disc23 = numpy.multiply(-4, p23, out=_w15)
+        numpy.square(s23, out=_w19)
+        numpy.add(disc23, _w19, out=disc23)
+        numpy.maximum(0, disc23, out=disc23)
+        root23 = numpy.sqrt(disc23, out=_w25)
+        sigma2_quad = numpy.add(root23, s23, out=_w15)
+        numpy.multiply(1 / 2, sigma2_quad, out=sigma2_quad)
+        numpy.multiply(root23, sigma1, out=_w26)
+        numpy.multiply(8, s23, out=_w27)
+        numpy.multiply(_w27, sigma2_gap, out=_w27)
+        use_quad = numpy.greater(_w26, _w27, out=_w19)
+        numpy.subtract(use_quad, 1, out=_w27)
+        sigma2 = numpy.multiply(sigma2_gap, _w27, out=_w26)
+        numpy.multiply(sigma2_quad, use_quad, out=_w28)
+        numpy.subtract(_w28, sigma2, out=sigma2)
         # where both forms of sigma2 lose more than REPAIR_RATIO (sigma1 >> sigma2 ~ sigma3, next to P1): sigma2 from adj M
-        _i = numpy.flatnonzero((sigma1 > REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*REPAIR_RATIO*root23))
+        numpy.multiply(REPAIR_RATIO, sigma2_gap, out=_w19)
+        numpy.greater(sigma1, _w19, out=_b0)
+        numpy.multiply(16, s23, out=_w15)
+        numpy.multiply(2 * REPAIR_RATIO, root23, out=_w27)
+        numpy.greater(_w15, _w27, out=_b1)
+        numpy.logical_and(_b0, _b1, out=_b0)
+        _i = numpy.flatnonzero(_b0)
         if _i.size:
             _c2_i = c2[_i]
             _n0_i = n0[_i]
@@ -982,32 +1313,27 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
             _product_i = _adj_largest_i
             _sigma2_i = _product_i/_sigma1_i
             sigma2[_i] = _sigma2_i
-        del _i, c2, n0, n1, n2, root23, s23, sigma2_gap, v0, v1, v2, x00, x01, x02, x10, x11, x12, x20, x21, x22
         # the factors sigma^(-1/2), sigma3 = c3/(sigma1 sigma2), by one division; sorted (rounding may swap two that coincide)
-        r1 = numpy.sqrt(sigma1)
-        del sigma1
-        r2 = numpy.sqrt(sigma2)
-        del sigma2
-        absdet = abs(det)
-        del det
-        k12 = 1/(absdet*r1*r2)
-        _t15_2_0 = absdet*k12
-        del absdet
-        _t15_2_1 = r1*r2
-        l0 = _t15_2_0*r2
-        del r2
-        l1 = _t15_2_0*r1
-        del _t15_2_0, r1
-        l2 = _t15_2_1**2*k12
-        del _t15_2_1, k12
-        lo = numpy.minimum(l0, l1)
-        hi = numpy.maximum(l0, l1)
-        del l0, l1
-        mid0 = numpy.minimum(hi, l2)
+        r1 = numpy.sqrt(sigma1, out=_w9)
+        r2 = numpy.sqrt(sigma2, out=_w23)
+        absdet = numpy.absolute(det, out=_w26)
+        k12 = numpy.multiply(absdet, r1, out=_w14)
+        numpy.multiply(k12, r2, out=k12)
+        numpy.divide(1, k12, out=k12)
+        _t15_2_0 = numpy.multiply(absdet, k12, out=_w20)
+        _t15_2_1 = numpy.multiply(r1, r2, out=_w26)
+        l0 = numpy.multiply(_t15_2_0, r2, out=_w7)
+        l1 = numpy.multiply(_t15_2_0, r1, out=_w23)
+        l2 = numpy.square(_t15_2_1, out=_w9)
+        numpy.multiply(l2, k12, out=l2)
+        lo = numpy.minimum(l0, l1, out=_w14)
+        hi = numpy.maximum(l0, l1, out=_w26)
+        mid0 = numpy.minimum(hi, l2, out=_w23)
 
         # Output terms
+        lambda_min = numpy.minimum(lo, mid0, out=_w7)
+        lambda_mid = numpy.maximum(lo, mid0, out=_w20)
+        lambda_max = numpy.maximum(hi, l2, out=_w23)
         return (
-            numpy.minimum(lo, mid0),
-            numpy.maximum(lo, mid0),
-            numpy.maximum(hi, l2),
+            lambda_min, lambda_mid, lambda_max,
         )

@@ -83,10 +83,12 @@ Progress = Callable[[int, int], None]
 """progress(done, total), called as the work advances."""
 
 
-def factors_from_pose(px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array) -> tuple[Array, Array, Array]:
+def factors_from_pose(
+    px: Array, py: Array, pz: Array, rx: Array, ry: Array, rz: Array, work: Array | None = None
+) -> tuple[Array, Array, Array]:
     """(lambda_min, lambda_mid, lambda_max), ascending, by the generated kernel for one chunk of poses, unchecked
-    (infinite on the parallel singularity)."""
-    low, mid, high = _gt.transmission_factors_kernel(px, py, pz, rx, ry, rz)
+    (infinite on the parallel singularity); `work`, scratch rows reused from chunk to chunk (the results are rows of it)."""
+    low, mid, high = _gt.transmission_factors_kernel(px, py, pz, rx, ry, rz, work=work)
     return np.asarray(low, dtype=float), np.asarray(mid, dtype=float), np.asarray(high, dtype=float)
 
 
@@ -120,12 +122,14 @@ def factors_at(points: Array, rho: Array | None = None) -> Array:
     Infinite on the parallel singularity, without warnings.
     """
     out = np.empty_like(points)
+    work = np.empty((_gt.TRANSMISSION_FACTORS_KERNEL_ROWS, min(len(points), CHUNK)))
     with np.errstate(divide="ignore", invalid="ignore"):
         for start in range(0, len(points), CHUNK):
             chunk = points[start : start + CHUNK]
-            joints = _gk.inverse_kinematics(*chunk.T, 1.0, 1, 1, 1) if rho is None else rho[start : start + CHUNK].T
-            args = tuple(np.ascontiguousarray(a) for a in (*chunk.T, *joints))
-            out[start : start + len(chunk)] = np.stack(factors_from_pose(*args), axis=-1)
+            px, py, pz = np.ascontiguousarray(chunk.T)  # one copy of the columns
+            rx, ry, rz = np.ascontiguousarray(rho[start : start + CHUNK].T) if rho is not None else _gk.inverse_kinematics(px, py, pz, 1.0, 1, 1, 1)
+            factors = factors_from_pose(px, py, pz, rx, ry, rz, work=work[:, : len(chunk)])
+            np.stack(factors, axis=-1, out=out[start : start + len(chunk)])
     return out
 
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from derivations.codegen import Arg, CModule, Compensated, Function, Let, Module, Out, Parameter, Program, Refine, Require, Status, render_module
+from derivations.codegen import Arg, CModule, Compensated, Function, Let, Module, Out, Parameter, Program, Refine, Require, Status, inplace, render_module
 from derivations.codegen import c as ctarget
 
 x, y = sp.symbols("x y", real=True)
@@ -158,6 +158,57 @@ def test_a_program_returns_its_status_and_compensates_where_its_terms_cancel():
     assert diff[0] == float(exact) and float(0.1 * 0.3 - 0.03 * 1.0) != float(exact)
     np.testing.assert_array_equal(status, [1, 1, 0])  # |diff| <= TOL in the first two
     assert diff[2] == 5.0 and square[2] == 25.0
+
+
+STRAIGHT = (
+    "s = -a + b",
+    "t = a - -b",
+    "u = -a*b - c",
+    "v = -a - b + c*d",
+    "w = numpy.sqrt(abs(-a*b)) + numpy.maximum(0, -c)",
+    "f = 1.0*(a < -b)",
+    "g = (-(a - c))**2 - -d/b",
+    "h = (a < b) & ~(c < d)",
+)
+
+
+def _same_doubles(x, y):
+    """The same doubles, signed zeros told apart (NaN matches NaN)."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    return bool(np.all((np.isnan(x) & np.isnan(y)) | ((x == y) & (np.signbit(x) == np.signbit(y)))))
+
+
+def test_in_place_statements_compute_the_same_doubles_signed_zeros_included():
+    """The ufunc calls into rows, negations carried into products and absorbed by sums, against the statements as
+    printed, on signed zeros, exact cancellations, infinities and NaN."""
+    rng = np.random.default_rng(5)
+    special = np.array([0.0, -0.0, 1.0, -1.0, np.inf, -np.inf, np.nan, 2.5])
+    a, b, c, d = (np.concatenate([rng.permutation(np.tile(special, 8)), rng.normal(size=64)]) for _ in range(4))
+    b[:16] = -a[:16]  # -a - b and -a + -b cancel exactly
+    rewritten = inplace.rewrite(["        " + line for line in STRAIGHT], {"a", "b", "c", "d"}, "        ")
+    body = "\n".join(line[8:] for line in rewritten.lines)
+    assert " + " not in body and " * " not in body and "out=" in body
+    assert body.count("numpy.") - body.count("numpy.sqrt(") < 40  # negations absorbed: no call for most of them
+    plain, rows = {"numpy": np, "a": a, "b": b, "c": c, "d": d}, {"numpy": np, "a": a, "b": b, "c": c, "d": d}
+    with np.errstate(all="ignore"):
+        exec("\n".join(STRAIGHT), plain)
+        rows.update({f"_w{k}": row for k, row in enumerate(np.full((rewritten.rows, len(a)), 7.0))})
+        rows.update({f"_b{k}": row for k, row in enumerate(np.ones((rewritten.flags, len(a)), dtype=bool))})
+        exec(body, rows)
+    for name in "stuvwfgh":
+        assert _same_doubles(rows[name], plain[name]), name
+
+
+def test_a_kernel_writes_its_outputs_into_the_rows_of_work():
+    from orthoglide_sym.generated import transmission as gt
+
+    p = np.array([[0.1, 0.2, 0.3], [0.3, -0.2, 0.1]])
+    rho = np.array([1.0 + x for x in p[:, 0]]), np.array([1.0 + y for y in p[:, 1]]), np.array([1.0 + z for z in p[:, 2]])
+    work = np.empty((gt.TRANSMISSION_FACTORS_KERNEL_ROWS, 2))
+    given = gt.transmission_factors_kernel(*p.T, *rho, work=work)
+    fresh = gt.transmission_factors_kernel(*p.T, *rho)
+    assert all(np.shares_memory(v, work) for v in given) and not any(np.shares_memory(v, work) for v in fresh)
+    assert all(np.array_equal(u, v) for u, v in zip(given, fresh))
 
 
 @pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler (cc) on PATH")

@@ -26,7 +26,7 @@ from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.precedence import PRECEDENCE
 from sympy.printing.pycode import MpmathPrinter, PythonCodePrinter
 
-from . import compensated
+from . import compensated, inplace
 from .source import (
     Compensated,
     Function,
@@ -399,7 +399,7 @@ def render_program(program: Program, module: Module, checked: bool = True) -> st
     body.lines.append(f"{body.indent}_status = numpy.zeros(numpy.broadcast({', '.join(names)}).shape, dtype=numpy.int8)")
     refined = sorted(set(inputs) & {t for s in walk(program.steps) if isinstance(s, Refine) for b in s.body for t in _step_targets(b)}, key=inputs.index)
     for s in refined:  # an input a refinement rewrites: a copy, the caller's array stays as it was
-        body.lines.append(f"{body.indent}{s} = numpy.array(numpy.broadcast_to({s}, _status.shape), dtype=float)")
+        body.lines.append(f"{body.indent}{s} = numpy.positive({s})")
     for k, step in enumerate(program.steps):
         if isinstance(step, Let):
             pairs = live_pairs(step, needed)
@@ -416,23 +416,49 @@ def render_program(program: Program, module: Module, checked: bool = True) -> st
             body.ops += sp.count_ops(step.condition)
         else:
             _refine(body, step, needed, set(inputs) | assigned(program.steps[:k]), k)
-    lines = [_signature(program.name, names, "Real", result), docstring(doc, args_doc, returns), ""]
-    lines.append(f"    # Total ops: {body.ops + sum(int(sp.count_ops(v)) for o in program.outputs for v in o.values)}")
-    lines.append("")
-    lines.append("    with numpy.errstate(all=\"ignore\"):  # a point that fails a check may compute inf or NaN: its status says so")
-    temps, reduced = cse([v for o in program.outputs for v in o.values], prefix="_o")
-    outputs_use = {s.name for e in [*reduced, *(v for _, v in temps)] for s in e.free_symbols}
-    lines += free_dead(body.lines, keep=outputs_use | {"_status"} | set(names))
-    lines.append("")
-    lines.append("        # Output terms")
-    for t, v in temps:
-        lines.append(f"        {t} = {printer.doprint(v)}")
-    lines.append("        return (")
-    for e in reduced:
-        lines.append(f"            numpy.broadcast_to({printer.doprint(e)}, _status.shape),")
-    lines.append("            _status,")
-    lines.append("        )")
+    outputs = [(n, v) for o in program.outputs for n, v in zip(o.names, o.values)]
+    signature, text = _signature(program.name, names, "Real", result), docstring(doc, args_doc + [WORK_DOC], returns)
+    ignore = "a point that fails a check may compute inf or NaN: its status says so"
+    lines, returned = _in_place(program.name, signature, text, body, outputs, {"_status"}, ignore)
+    lines.insert(-1, f"            {', '.join(f'numpy.broadcast_to({n}, _status.shape)' for n in returned)}, _status,")
     return "\n".join(lines) + "\n"
+
+
+WORK_DOC = ("work", "scratch rows (ROWS, n) float64, reused from call to call (None: allocated here); the outputs are rows of it")
+
+
+def _in_place(
+    name: str, signature: str, doc: str, body: _Block, outputs: list[tuple[str, sp.Expr]], keep: set[str], ignore: str
+) -> tuple[list[str], list[str]]:
+    """A program's function, its array operations in place (`inplace`): `{NAME}_ROWS` (the rows of `work`), the
+    signature with `work`, the docstring and the statements up to `return (` (the caller adds the returned values:
+    the names of the outputs, returned second). The body's first line defines the shape of the call (`_shape` or
+    `_status`); `keep` names what the function returns beyond the outputs, `ignore` why it ignores floating-point errors."""
+    printer = body.printer
+    temps, reduced = cse([v for _, v in outputs], prefix="_o")
+    terms = ["", f"{body.indent}# Output terms"] + [f"{body.indent}{t} = {printer.doprint(v)}" for t, v in temps]
+    used = {m for line in body.lines for m in _NAMES.findall(_code(line))}
+    returned = []  # the name of each output: its own, or _{name}_out where a quantity of the body has it
+    for (n, _), e in zip(outputs, reduced):
+        if isinstance(e, sp.Symbol) and e.name in used:
+            returned.append(e.name)
+            continue
+        returned.append(n if n not in used else f"_{n}_out")
+        terms.append(f"{body.indent}{returned[-1]} = {printer.doprint(e)}")
+    names = {a.split(":")[0].strip() for a in signature[signature.index("(") + 1 : signature.index(")")].split(",")}
+    statements = free_dead(body.lines + terms, keep=set(returned) | keep | names)
+    rewritten = inplace.rewrite(statements, names, body.indent)
+    rows, shape = f"{name.upper()}_ROWS", "_status.shape" if "_status" in keep else "_shape"
+    lines = [f"{rows} = {rewritten.rows}", f'"""Rows of the scratch array `work` of {name}."""', "", ""]
+    lines += [signature.replace(") ->", ", work: numpy.ndarray | None = None) ->"), doc.replace("(ROWS, n)", f"({rows}, n)"), ""]
+    lines += [f"    # Total ops: {body.ops + count_ops(temps, reduced)}", "", f'    with numpy.errstate(all="ignore"):  # {ignore}']
+    lines += [rewritten.lines[0], f"{body.indent}if work is None:", f"{body.indent}    work = numpy.empty(({rows},) + {shape})"]
+    if rewritten.rows:
+        lines.append(f"{body.indent}{', '.join(f'{inplace.FLOAT}{k}' for k in range(rewritten.rows))}, = work[:{rows}]")
+    if rewritten.flags:
+        flags = ", ".join(f"{inplace.FLAG}{k}" for k in range(rewritten.flags))
+        lines.append(f"{body.indent}{flags}, = numpy.empty(({rewritten.flags},) + {shape}, dtype=numpy.bool_)")
+    return lines + rewritten.lines[1:] + [f"{body.indent}return (", f"{body.indent})"], returned
 
 
 def free_dead(lines: list[str], keep: set[str], indent: str = "        ") -> list[str]:
@@ -492,6 +518,7 @@ def _render_kernel(checked: Program) -> str:
         f"doubles where the checks pass. Vectorised over 1-D arrays of one length."
     )
     body = _Block(printer, "        ")
+    body.lines.append(f"{body.indent}_shape = numpy.broadcast({', '.join(names)}).shape")
     for k, step in enumerate(program.steps):
         if isinstance(step, Let):
             pairs = live_pairs(step, needed)
@@ -502,21 +529,11 @@ def _render_kernel(checked: Program) -> str:
                 body.compensated(step)
         elif isinstance(step, Refine):
             _refine(body, step, needed, set(inputs) | assigned(program.steps[:k]), k)
-    temps, reduced = cse([v for o in program.outputs for v in o.values], prefix="_o")
-    outputs_use = {s.name for e in [*reduced, *(v for _, v in temps)] for s in e.free_symbols}
-    lines = [_signature(program.name, names, "Real", f"tuple[{', '.join(['numpy.ndarray'] * len(out_names))}]"), docstring(doc, args_doc, returns), ""]
-    lines.append(f"    # Total ops: {body.ops + count_ops(temps, reduced)}")
-    lines.append("")
-    lines.append("    with numpy.errstate(all=\"ignore\"):  # inf or NaN at a singular pose, without warnings")
-    lines += free_dead(body.lines, keep=outputs_use | set(names))
-    lines.append("")
-    lines.append("        # Output terms")
-    for t, v in temps:
-        lines.append(f"        {t} = {printer.doprint(v)}")
-    lines.append("        return (")
-    for e in reduced:
-        lines.append(f"            {printer.doprint(e)},")
-    lines.append("        )")
+    outputs = [(n, v) for o in program.outputs for n, v in zip(o.names, o.values)]
+    result = f"tuple[{', '.join(['numpy.ndarray'] * len(out_names))}]"
+    signature, text = _signature(program.name, names, "Real", result), docstring(doc, args_doc + [WORK_DOC], returns)
+    lines, returned = _in_place(program.name, signature, text, body, outputs, set(), "inf or NaN at a singular pose, without warnings")
+    lines.insert(-1, f"            {', '.join(returned)},")
     return "\n".join(lines) + "\n"
 
 
