@@ -10,8 +10,9 @@ eq. (3) is not timed):
           batched svd call);
   c       the C target's batched kernel (generated/c/orthoglide.c, orthoglide_transmission_factors_batch),
           compiled here when a C compiler (cc) exists, with --cflags (default: -std=c99 -O3 -march=native
-          -fno-math-errno: the machine's vector units; no -ffast-math, so the arithmetic stays IEEE and
-          -std=c99 keeps fused multiply-adds off) and also with the tests' -std=c99 -O2;
+          -fno-math-errno, and -mprefer-vector-width=512 where the compiler takes it: the machine's vector
+          units, all their width (on x86 GCC and Clang prefer 256 bits); no -ffast-math, so the arithmetic
+          stays IEEE and -std=c99 keeps fused multiply-adds off) and also with the tests' -std=c99 -O2;
 
 each ending with the three factors. It prints points per second, the ratios to svd, the largest
 relative difference of each against svd, and the accuracy of each against the exact singular values of
@@ -53,6 +54,7 @@ from orthoglide_sym import jacobian, kinematics, workspace
 ROOT = Path(__file__).resolve().parent.parent
 C_SOURCE = ROOT / "generated" / "c" / "orthoglide.c"
 FAST_FLAGS = "-std=c99 -O3 -march=native -fno-math-errno"
+WIDE_VECTORS = "-mprefer-vector-width=512"  # x86 only: added where the compiler takes it
 TEST_FLAGS = "-std=c99 -O2"
 U = 2.0**-53
 
@@ -114,6 +116,17 @@ def exact_factors(p: np.ndarray, rho: np.ndarray) -> np.ndarray:
     return out
 
 
+def fast_flags(compiler: str | None) -> str:
+    """FAST_FLAGS, with WIDE_VECTORS where `compiler` builds a program with them."""
+    if compiler is None:
+        return FAST_FLAGS
+    with tempfile.TemporaryDirectory() as tmp:
+        source = Path(tmp) / "probe.c"
+        source.write_text("int main(void) { return 0; }\n", encoding="utf-8")
+        probe = subprocess.run([compiler, *shlex.split(FAST_FLAGS), WIDE_VECTORS, str(source), "-o", str(Path(tmp) / "probe")], capture_output=True)
+    return f"{FAST_FLAGS} {WIDE_VECTORS}" if probe.returncode == 0 and not probe.stderr else FAST_FLAGS
+
+
 class CKernel:
     """The C target's batched kernel, compiled into a shared library with `flags`."""
 
@@ -170,7 +183,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=10**6, help="number of points (default 10^6)")
     parser.add_argument("--reference", type=int, default=1000, help="points compared with the 50-digit singular values, per set (default 1000)")
-    parser.add_argument("--cflags", default=FAST_FLAGS, help=f"flags of the C kernel's build (default: {FAST_FLAGS})")
+    compiler = shutil.which("cc")
+    default_flags = fast_flags(compiler)
+    parser.add_argument("--cflags", default=default_flags, help=f"flags of the C kernel's build (default: {default_flags})")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs of each method, the best kept (default 3)")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
@@ -189,7 +204,6 @@ def main(argv: list[str] | None = None) -> int:
     }
     if args.reference:
         result["largest_difference_against_svd"] = attribute(p, rho, {"kernel": ours, "svd": reference}, args.reference)
-    compiler = shutil.which("cc")
     kernels: dict[str, CKernel] = {}
     with tempfile.TemporaryDirectory() as tmp:
         if compiler is not None:
