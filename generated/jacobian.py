@@ -571,8 +571,6 @@ def checked_jacobian(px: Real, py: Real, pz: Real, rx: Real, ry: Real, rz: Real,
         numpy.less(_w16, _w12, out=_b1)
         _i = numpy.flatnonzero(_b1)
         if _i.size:
-            _num_i = num[_i]
-            _num_scale_i = num_scale[_i]
             _px_i = px[_i]
             _py_i = py[_i]
             _pz_i = pz[_i]

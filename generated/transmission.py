@@ -477,8 +477,6 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
         numpy.less(_w18, _w6, out=_b1)
         _i = numpy.flatnonzero(_b1)
         if _i.size:
-            _num_i = num[_i]
-            _num_scale_i = num_scale[_i]
             _px_i = px[_i]
             _py_i = py[_i]
             _pz_i = pz[_i]
@@ -771,10 +769,7 @@ def checked_transmission_factors(px: Real, py: Real, pz: Real, rx: Real, ry: Rea
             _n0_i = n0[_i]
             _n1_i = n1[_i]
             _n2_i = n2[_i]
-            _root23_i = root23[_i]
-            _s23_i = s23[_i]
             _sigma1_i = sigma1[_i]
-            _sigma2_gap_i = sigma2_gap[_i]
             _v0_i = v0[_i]
             _v1_i = v1[_i]
             _v2_i = v2[_i]
@@ -948,8 +943,6 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
         numpy.less(_w12, _w0, out=_b0)
         _i = numpy.flatnonzero(_b0)
         if _i.size:
-            _num_i = num[_i]
-            _num_scale_i = num_scale[_i]
             _px_i = px[_i]
             _py_i = py[_i]
             _pz_i = pz[_i]
@@ -1236,10 +1229,7 @@ def transmission_factors_kernel(px: Real, py: Real, pz: Real, rx: Real, ry: Real
             _n0_i = n0[_i]
             _n1_i = n1[_i]
             _n2_i = n2[_i]
-            _root23_i = root23[_i]
-            _s23_i = s23[_i]
             _sigma1_i = sigma1[_i]
-            _sigma2_gap_i = sigma2_gap[_i]
             _v0_i = v0[_i]
             _v1_i = v1[_i]
             _v2_i = v2[_i]

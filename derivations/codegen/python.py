@@ -545,7 +545,7 @@ def _refine(body: _Block, step: Refine, needed: set[sp.Symbol], defined: set[sp.
         return
     back = [t for b, pairs in kept for t in ([p for p, _ in pairs] if isinstance(b, Let) else [b.symbol]) if t in defined and t in needed]
     local = {t for b, pairs in kept for t in ([p for p, _ in pairs] if isinstance(b, Let) else [b.symbol])}
-    uses: set[sp.Symbol] = set(step.condition.free_symbols)
+    uses: set[sp.Symbol] = set()  # what the body reads (the condition is evaluated on the whole arrays)
     for b, pairs in kept:
         uses |= {s for _, v in pairs for s in v.free_symbols} if isinstance(b, Let) else set(b.value.free_symbols)
     body.lines.append(f"{body.indent}# {step.comment}")
