@@ -47,10 +47,13 @@ def test_the_command_line_imports_the_runtime_and_never_the_reverse():
 
 
 def test_each_optional_library_has_one_home():
-    """matplotlib in plotting/figures.py only, python-flint in certify/ only; pandas nowhere (the sweeps' records need none)."""
+    """matplotlib in plotting/figures.py only, python-flint in certify/ only; pandas nowhere (the sweeps' records need none);
+    Codac, the peer the certify engine is measured against, nowhere in the runtime, the derivations or generated/."""
     assert _importers("matplotlib") == {"plotting/figures.py"}
     assert _importers("flint") and all(p.startswith("certify/") for p in _importers("flint"))
     assert not _importers("pandas")
+    assert not _importers("codac")
+    assert not [p for p in (*(ROOT / "derivations").rglob("*.py"), *(ROOT / "generated").glob("*.py")) if "codac" in _imports(p)]
 
 
 def test_the_domain_modules_import_no_plotting():
