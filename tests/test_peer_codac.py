@@ -5,6 +5,8 @@ the other proves nothing regular there. Codac is the extra `peer` (benchmark-onl
 """
 
 import importlib.util
+import json
+import subprocess
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -70,3 +72,15 @@ def test_where_one_tool_proves_a_box_regular_the_other_finds_no_singular_point(p
         verdicts.append((ours.regular, not outside and not undecided, bool(outside)))
     # both verdicts occur, and both tools reach them: the comparison is not vacuous
     assert (True, True, False) in verdicts and (False, False, True) in verdicts, verdicts
+
+
+def test_the_benchmark_prints_both_tools_rows_with_the_documented_keys():
+    """benchmarks/certify_vs_codac.py --json on problem 1: one row a tool and a box, the same verdicts (no timing is asserted)."""
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "certify_vs_codac.py"), "--only", "1", "--json"], capture_output=True, text=True,
+                         check=True, cwd=ROOT)
+    rows = json.loads(out.stdout)
+    assert {"problem", "tool", "boxes", "certified_fraction", "undecided_fraction", "seconds"} <= set(rows[0])
+    assert sorted((r["problem"][:2], r["tool"]) for r in rows) == [("1a", "codac"), ("1a", "orthoglide"), ("1b", "codac"), ("1b", "orthoglide")]
+    assert {(r["problem"][:2], r["verdict"]) for r in rows} == {("1a", "regular"), ("1b", "singular")}
+    assert all(r["boxes"] >= 1 and r["seconds"] > 0 for r in rows)
+    assert all(r["certified_fraction"] == pytest.approx(1) and r["undecided_fraction"] == 0 for r in rows if r["problem"].startswith("1a"))
