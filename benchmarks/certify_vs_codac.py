@@ -48,12 +48,15 @@ schedule's time. ratio = our seconds / Codac's deciding run, for the same verdic
 from __future__ import annotations
 
 import argparse
+import ctypes
+import ctypes.util
 import json
 import os
 import statistics
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -64,10 +67,37 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the derivatio
 from orthoglide_sym import certify  # noqa: E402
 from orthoglide_sym.design import criterion, unit_limits  # noqa: E402
 
-try:
-    import codac
-except ImportError:
-    codac = None
+
+def _load_codac() -> tuple[Any, Callable[[int], int], int, int]:
+    """(codac or None, fesetround, the rounding mode before the import, the mode Codac's import sets).
+
+    Importing Codac switches the process's floating-point rounding to upward and leaves it so: its interval
+    arithmetic relies on it (its enclosures are wrong to nearest), and every float computed after the import
+    rounds upward (math.exp(1) changes in its last bit). The mode before the import is restored at once; Codac
+    runs inside `codac_rounding()`.
+    """
+    libm = ctypes.CDLL(ctypes.util.find_library("m"))
+    before = libm.fegetround()
+    try:
+        import codac as module
+    except ImportError:
+        return None, libm.fesetround, before, before
+    mode = libm.fegetround()
+    libm.fesetround(before)
+    return module, libm.fesetround, before, mode
+
+
+codac, _fesetround, _NEAREST, _CODAC_ROUNDING = _load_codac()
+
+
+@contextmanager
+def codac_rounding() -> Iterator[None]:
+    """The rounding mode Codac's arithmetic needs, for the duration of the block (then the process's own again)."""
+    _fesetround(_CODAC_ROUNDING)
+    try:
+        yield
+    finally:
+        _fesetround(_NEAREST)
 
 MUS = (Fraction(2, 5), Fraction(27, 50), Fraction(4, 5))  # problem 2
 MU_HALF_WIDTH = Fraction(1, 2**21)  # our side of problem 2 proves mu in [mu - h, mu + h]
@@ -165,7 +195,8 @@ def leading_minors(entries: Callable[[int, int], Any]) -> list[Any]:
 
 def positive(n: int) -> Any:
     """The target of SIVIA for n strict inequalities f_k > 0."""
-    return codac.IntervalVector([[codac.next_float(0.0), codac.oo]] * n)
+    with codac_rounding():
+        return codac.IntervalVector([[codac.next_float(0.0), codac.oo]] * n)
 
 
 def margin_function() -> Any:
@@ -173,8 +204,10 @@ def margin_function() -> Any:
     from derivations import kinematics
     from derivations.model import RHO, L
 
-    x = codac.VectorVar(3)
-    return codac.AnalyticFunction([x], [codac_expr(kinematics.existence_margin().subs(L, 1), {RHO[i]: x[i] for i in range(3)})])
+    margin = kinematics.existence_margin().subs(L, 1)
+    with codac_rounding():
+        x = codac.VectorVar(3)
+        return codac.AnalyticFunction([x], [codac_expr(margin, {RHO[i]: x[i] for i in range(3)})])
 
 
 def transmission_function(mu: Fraction) -> Any:
@@ -188,14 +221,15 @@ def transmission_function(mu: Fraction) -> Any:
     a, b = (e.subs(enclosures.mu, m) for e in enclosures.strategy_cubes()["prop1_upper" if mu >= Fraction(1, 2) else "prop1_lower"])
     t = sp.symbols("t0:3", real=True)
     gram = enclosures.gram_structure()[0].subs(dict(zip(RHO, enclosures.point_pose()))).subs({P[i]: a + t[i] * (b - a) for i in range(3)})
-    x = codac.VectorVar(3)
-    env = {t[i]: x[i] for i in range(3)}
-    memo: dict[Any, Any] = {}
-    entry = lambda i, j: codac_expr(gram[i, j], env, memo)
-    low, high = codac_expr(m**2, {}), codac_expr(m**-2, {})
-    minors = leading_minors(lambda i, j: entry(i, j) - low if i == j else entry(i, j))
-    minors += leading_minors(lambda i, j: high - entry(i, j) if i == j else -entry(i, j))
-    return codac.AnalyticFunction([x], minors)
+    with codac_rounding():
+        x = codac.VectorVar(3)
+        env = {t[i]: x[i] for i in range(3)}
+        memo: dict[Any, Any] = {}
+        entry = lambda i, j: codac_expr(gram[i, j], env, memo)
+        low, high = codac_expr(m**2, {}), codac_expr(m**-2, {})
+        minors = leading_minors(lambda i, j: entry(i, j) - low if i == j else entry(i, j))
+        minors += leading_minors(lambda i, j: high - entry(i, j) if i == j else -entry(i, j))
+        return codac.AnalyticFunction([x], minors)
 
 
 def level_function(level: Fraction) -> Any:
@@ -210,13 +244,14 @@ def level_function(level: Fraction) -> Any:
 
     margin, p = enclosures.joint_pose()
     gram = enclosures.gram_structure()[0].subs(dict(zip(P, p)))
-    x = codac.VectorVar(3)
-    env: dict[Any, Any] = {RHO[i]: x[i] for i in range(3)}
-    memo: dict[Any, Any] = {}
-    env[enclosures.root_symbol] = codac.sqrt(codac_expr(margin, env, memo))
-    entry = lambda i, j: codac_expr(gram[i, j], env, memo)
-    inverse_square = codac.Interval(level.denominator**2) / codac.Interval(level.numerator**2)
-    return codac.AnalyticFunction([x], leading_minors(lambda i, j: inverse_square - entry(i, j) if i == j else -entry(i, j)))
+    with codac_rounding():
+        x = codac.VectorVar(3)
+        env: dict[Any, Any] = {RHO[i]: x[i] for i in range(3)}
+        memo: dict[Any, Any] = {}
+        env[enclosures.root_symbol] = codac.sqrt(codac_expr(margin, env, memo))
+        entry = lambda i, j: codac_expr(gram[i, j], env, memo)
+        inverse_square = codac.Interval(level.denominator**2) / codac.Interval(level.numerator**2)
+        return codac.AnalyticFunction([x], leading_minors(lambda i, j: inverse_square - entry(i, j) if i == j else -entry(i, j)))
 
 
 # --------------------------------------------------------------------------- Codac's side
@@ -271,12 +306,13 @@ def leaves(paving: Any, kind: str) -> list[Any]:
 
 def sivia(box: list[tuple[Fraction, Fraction]], f: Any, y: Any, eps: float) -> Paving:
     """codac.sivia on the box; the volume fractions are read from the paving's leaves (which partition the box)."""
-    x0 = outward(box)
-    paving, seconds = timed(lambda: codac.sivia(x0, f, y, eps))
-    nodes = [0]
-    paving.tree().visit(lambda node: nodes.__setitem__(0, nodes[0] + 1) or True)
-    volume = {k: sum(b.volume() for b in leaves(paving, k)) for k in ("inner", "bound", "outer_complem")}
-    total = x0.volume()
+    with codac_rounding():
+        x0 = outward(box)
+        paving, seconds = timed(lambda: codac.sivia(x0, f, y, eps))
+        nodes = [0]
+        paving.tree().visit(lambda node: nodes.__setitem__(0, nodes[0] + 1) or True)
+        volume = {k: sum(b.volume() for b in leaves(paving, k)) for k in ("inner", "bound", "outer_complem")}
+        total = x0.volume()
     return Paving(eps, nodes[0], volume["inner"] / total, volume["bound"] / total, volume["outer_complem"] / total, seconds, paving)
 
 
@@ -336,10 +372,11 @@ def codac_problem_3(ours: list[Row], budget: float) -> list[Row]:
     upper = decimal_below(Fraction(search.mu_min)) + Fraction(1, 10**12)  # mu at the search's minimiser, rounded up
     lower = decimal_below(upper - WIDTH)
     at_upper, at_lower = level_function(upper), level_function(lower)
-    start = time.perf_counter()
-    minors = at_upper.eval(codac.IntervalVector([[float(v), float(v)] for v in point]))  # the point's floats are exact
-    upper_proved = any(minors[k].ub() < 0 for k in range(3))  # U^-2 I - M is not positive definite there: mu <= U
-    seconds = time.perf_counter() - start
+    with codac_rounding():
+        start = time.perf_counter()
+        minors = at_upper.eval(codac.IntervalVector([[float(v), float(v)] for v in point]))  # the point's floats are exact
+        upper_proved = any(minors[k].ub() < 0 for k in range(3))  # U^-2 I - M is not positive definite there: mu <= U
+        seconds = time.perf_counter() - start
     run, spent = sivia_decide([SWITCH_BOX] * 3, at_lower, positive(3), 0.0, budget)
     verdict = "enclosed" if run.proves_all and upper_proved else "refuted" if run.refutes else "undecided"
     detail = (f"[{float(lower):.12f}, {float(upper):.12f}]{'' if upper_proved else ' (upper end not proved)'}; "

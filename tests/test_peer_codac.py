@@ -6,6 +6,7 @@ the other proves nothing regular there. Codac is the extra `peer` (benchmark-onl
 
 import importlib.util
 import json
+import math
 import subprocess
 import sys
 from fractions import Fraction
@@ -13,7 +14,8 @@ from pathlib import Path
 
 import pytest
 
-codac = pytest.importorskip("codac", reason="Codac is not installed (pip install -e '.[peer]'): nothing to compare the engine with")
+if importlib.util.find_spec("codac") is None:  # not imported here: the benchmark module imports it and keeps its rounding mode to itself
+    pytest.skip("Codac is not installed (pip install -e '.[peer]'): nothing to compare the engine with", allow_module_level=True)
 pytest.importorskip("flint", reason="python-flint is not installed: the certify engine needs it")
 
 from orthoglide_sym import certify  # noqa: E402
@@ -35,6 +37,19 @@ def peer():
 @pytest.fixture(scope="module")
 def margin(peer):
     return peer.margin_function()
+
+
+def test_codac_keeps_its_upward_rounding_to_itself(peer):
+    """Importing Codac leaves the process rounding upward (found: math.exp(1) changed in its last bit and the engine's
+    floats with it); the benchmark restores the mode at once and gives it back to Codac only inside codac_rounding(),
+    where Codac's enclosures need it (to nearest some are wrong)."""
+    assert math.exp(1) == 2.718281828459045 and math.sqrt(2) == 1.4142135623730951
+    codac = peer.codac
+    with peer.codac_rounding():
+        for q in range(3, 2000, 7):
+            third, root = codac.Interval(1) / codac.Interval(q), codac.sqrt(codac.Interval(q))
+            assert Fraction(third.lb()) < Fraction(1, q) < Fraction(third.ub()) and Fraction(root.lb()) ** 2 < q < Fraction(root.ub()) ** 2
+    assert math.exp(1) == 2.718281828459045
 
 
 def _boxes(peer):
@@ -65,7 +80,8 @@ def test_where_one_tool_proves_a_box_regular_the_other_finds_no_singular_point(p
             point = [Fraction(v) for v in ours.singular_point]
             assert all(lo <= v <= hi for v in point)
             assert not any(_inside(b, point) for b in peer.leaves(paving, "inner")), (lo, hi, "Codac proves the engine's singular point regular")
-            at_point = margin.eval(codac.IntervalVector([[float(v), float(v)] for v in point]))  # the point's coordinates are floats
+            with peer.codac_rounding():
+                at_point = margin.eval(peer.codac.IntervalVector([[float(v), float(v)] for v in point]))  # the point's coordinates are floats
             assert at_point[0].ub() < 0, (lo, hi, "Codac does not confirm the engine's singular point")
         if outside:
             assert ours.singular_point is not None, (lo, hi, "Codac proves a part of W_rho singular; the engine finds no singular point")
