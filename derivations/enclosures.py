@@ -190,8 +190,25 @@ def claims() -> Iterator[Claim]:
     return iter(())
 
 
+ARGUMENTS = {
+    "rx": "joint value rho_x", "ry": "joint value rho_y", "rz": "joint value rho_z", "s": "sqrt(assembly_margin(rx, ry, rz))",
+    "px": "x coordinate of the tool point p", "py": "y coordinate of p", "pz": "z coordinate of p",
+    "rho": "the joint value of the Q-axis point (rho, rho, rho)", "p": "the coordinate of the Q-axis point (p, p, p)",
+    "r": "the joint limit r", "mu": "the transmission bound mu",
+}
+
+
+def _returns(outputs) -> str:
+    """The Returns line: the shape of the outputs (each an enclosure when the arguments are balls)."""
+    if isinstance(outputs, sp.MatrixBase):
+        return f"the {outputs.rows} x {outputs.cols} matrix, a tuple of rows; each entry encloses its value when the arguments are balls"
+    if isinstance(outputs, tuple):
+        return f"a tuple of {len(outputs)} values, each enclosed when the arguments are balls"
+    return "the value, enclosed when the arguments are balls"
+
+
 def _f(name: str, args: tuple[sp.Symbol, ...], outputs, doc: str, names: tuple[str, ...]) -> Function:
-    return Function(name, args, outputs, doc, names)
+    return Function(name, args, outputs, doc, names, args_doc=tuple(ARGUMENTS[n] for n in names), returns=_returns(outputs))
 
 
 def module() -> Module:

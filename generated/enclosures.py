@@ -7,11 +7,25 @@ coordinates use the mode m = -1 of eq. (4), Cartesian ones the branch s = +1 of 
 """
 import flint
 
+Ball = flint.arb | flint.arb_series
+"""An arb ball, or an arb power series (for derivatives)."""
 
-def assembly_margin(rx, ry, rz):
+
+def assembly_margin(rx: Ball, ry: Ball, rz: Ball) -> Ball:
     """(B^2 - 4AC)/B^2 of eq. (4), L = 1: positive inside the region R_L, 0 on the parallel singularity.
     The functions of joint values below take s = sqrt(assembly_margin(rx, ry, rz)) as their last argument.
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 13
+
     # Intermediate terms (3)
     _x0 = (rx*rx)
     _x1 = (ry*ry)
@@ -21,10 +35,22 @@ def assembly_margin(rx, ry, rz):
     return -(1/_x2 + 1/_x1 + 1/_x0)*(_x0 + _x1 + _x2 - 4) + 1
 
 
-def direct_kinematics(rx, ry, rz, s):
+def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball, Ball]:
     """Tool point p(rho) of eq. (4) on the mode m = -1, L = 1: p_i = rho_i/2 + t/rho_i,
     t = -(1 + s)/(2 sum rho_k^-2), s = sqrt(assembly_margin).
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz))
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 22
+
     # Intermediate terms (1)
     _x0 = (s + 1)/(1/(rz*rz) + 1/(ry*ry) + 1/(rx*rx))
 
@@ -36,9 +62,21 @@ def direct_kinematics(rx, ry, rz, s):
     )
 
 
-def axial_parts_from_joints(rx, ry, rz, s):
+def axial_parts_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball, Ball]:
     """(p_i - rho_i) at the joint values rho (eq. 4, m = -1): negative, zero only on a serial singularity.
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz))
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 25
+
     # Intermediate terms (1)
     _x0 = (s + 1)/(1/(rz*rz) + 1/(ry*ry) + 1/(rx*rx))
 
@@ -50,9 +88,21 @@ def axial_parts_from_joints(rx, ry, rz, s):
     )
 
 
-def gram_from_joints(rx, ry, rz, s):
+def gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball, ...], ...]:
     """M = J^-1 J^-T = D_u K D_u at the joint values rho (eqs. 4, 5; m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz))
+
+    Returns:
+        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
     """
+
+    # Total ops: 43
+
     # Intermediate terms (16)
     _x0 = (rx*rx)
     _x1 = (ry*ry)
@@ -79,9 +129,21 @@ def gram_from_joints(rx, ry, rz, s):
     )
 
 
-def inverse_gram_from_joints(rx, ry, rz, s):
+def inverse_gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball, ...], ...]:
     """N = J^T J = D_w adj(K) D_w / det K at the joint values rho (eqs. 4, 5; m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz))
+
+    Returns:
+        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
     """
+
+    # Total ops: 92
+
     # Intermediate terms (23)
     _x0 = (rx*rx)
     _x1 = (ry*ry)
@@ -89,13 +151,13 @@ def inverse_gram_from_joints(rx, ry, rz, s):
     _x3 = (s + 1)/(1/_x2 + 1/_x1 + 1/_x0)
     _x4 = _x3/rx + rx
     _x5 = _x1*_x2
-    _x6 = (flint.arb(1)/4)*(rz*rz*rz*rz)
+    _x6 = (flint.arb(1)/4)*(_x2*_x2)
     _x7 = -_x2 + _x6
-    _x8 = (flint.arb(1)/4)*(ry*ry*ry*ry)
+    _x8 = (flint.arb(1)/4)*(_x1*_x1)
     _x9 = -_x1 + _x8
     _x10 = _x0*_x1
     _x11 = _x0*_x2
-    _x12 = (flint.arb(1)/4)*(rx*rx*rx*rx)
+    _x12 = (flint.arb(1)/4)*(_x0*_x0)
     _x13 = (flint.arb(1)/2)*_x10
     _x14 = (flint.arb(1)/4)/(_x0*_x6 + _x0*_x8 + _x1*_x12 + _x1*_x6 - _x10 - _x11 + _x12*_x2 + _x13*_x2 + _x2*_x8 - _x5)
     _x15 = _x3/ry + ry
@@ -115,9 +177,21 @@ def inverse_gram_from_joints(rx, ry, rz, s):
     )
 
 
-def inverse_jacobian_det_from_joints(rx, ry, rz, s):
+def inverse_jacobian_det_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> Ball:
     """det J^-1 (eq. 6) at the joint values rho (eq. 4, m = -1, L = 1).
+
+    Args:
+        rx: joint value rho_x
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz))
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 38
+
     # Intermediate terms (6)
     _x0 = (s + 1)/(1/(rz*rz) + 1/(ry*ry) + 1/(rx*rx))
     _x1 = _x0/rx
@@ -130,9 +204,20 @@ def inverse_jacobian_det_from_joints(rx, ry, rz, s):
     return -8*(-_x4*rz + (flint.arb(1)/2)*_x4*(-_x3 + rz) + _x5*rx*(-_x2 + ry) + _x5*ry*(-_x1 + rx))/((_x1 + rx)*(_x2 + ry)*(_x3 + rz))
 
 
-def axial_squares_from_point(px, py, pz):
+def axial_squares_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[Ball, Ball, Ball]:
     """(rho_i - p_i)^2 = 1 - p_j^2 - p_k^2 of eq. (3), L = 1: positive off the serial singularities.
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 10
+
     # Intermediate terms (3)
     _x0 = (py*py)
     _x1 = (pz*pz) - 1
@@ -146,9 +231,20 @@ def axial_squares_from_point(px, py, pz):
     )
 
 
-def gram_from_point(px, py, pz):
+def gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+
+    Returns:
+        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
     """
+
+    # Total ops: 44
+
     # Intermediate terms (13)
     _x0 = (py*py)
     _x1 = (pz*pz)
@@ -172,19 +268,30 @@ def gram_from_point(px, py, pz):
     )
 
 
-def inverse_gram_from_point(px, py, pz):
+def inverse_gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+
+    Returns:
+        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
     """
+
+    # Total ops: 192
+
     # Intermediate terms (55)
     _x0 = (py*py)
     _x1 = (pz*pz)
     _x2 = _x1 - 1
     _x3 = _x0 + _x2
-    _x4 = (px*px*px*px)
     _x5 = -_x0
     _x6 = -_x1
     _x7 = 2*_x0
     _x8 = (px*px)
+    _x4 = (_x8*_x8)
     _x9 = 2*_x8
     _x10 = _x2 + _x8
     _x11 = (-_x10).sqrt()
@@ -204,17 +311,17 @@ def inverse_gram_from_point(px, py, pz):
     _x25 = -2*_x24
     _x26 = _x12*_x23
     _x27 = -2*_x26
-    _x28 = (py*py*py*py)
-    _x29 = (pz*pz*pz*pz)
+    _x28 = (_x0*_x0)
+    _x29 = (_x1*_x1)
     _x30 = 2*_x1
     _x31 = 4*_x17
     _x32 = 4*_x18
     _x33 = _x0*_x1
     _x34 = 4*_x33
-    _x35 = _x11*(py*py*py)
+    _x35 = _x0*_x11*py
     _x36 = 2*_x23
-    _x37 = _x15*(pz*pz*pz)
-    _x38 = _x22*(px*px*px)
+    _x37 = _x1*_x15*pz
+    _x38 = _x22*_x8*px
     _x39 = 2*_x12
     _x40 = 2*_x16
     _x41 = 1/(_x12*_x32 + _x13*_x16 - 4*_x16*_x26 + _x16*_x31 + _x21 + _x23*_x34 + _x24*_x7 + _x25 + _x26*_x30 + _x27 - _x28*_x30 - _x28*_x9 + _x28 - _x29*_x7 - _x29*_x9 + _x29 - _x30*_x4 - _x30 + _x31 + _x32 + _x33*_x9 + _x34 + _x35*_x36 + _x35*_x40 + _x36*_x37 + _x37*_x39 + _x38*_x39 + _x38*_x40 - _x4*_x7 + _x4 - _x7 - _x9)
@@ -240,9 +347,20 @@ def inverse_gram_from_point(px, py, pz):
     )
 
 
-def inverse_jacobian_det_from_point(px, py, pz):
+def inverse_jacobian_det_from_point(px: Ball, py: Ball, pz: Ball) -> Ball:
     """det J^-1 (eq. 6) at the tool point p (eq. 3, s = +1, L = 1).
+
+    Args:
+        px: x coordinate of the tool point p
+        py: y coordinate of p
+        pz: z coordinate of p
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 33
+
     # Intermediate terms (10)
     _x0 = (py*py)
     _x1 = (px*px) - 1
@@ -259,9 +377,18 @@ def inverse_jacobian_det_from_point(px, py, pz):
     return -(_x6*_x9*pz + _x7*_x9*py - _x8*_x9 + _x8*px)/(_x2*_x4*_x5)
 
 
-def qaxis_singular_values_from_rho(rho):
+def qaxis_singular_values_from_rho(rho: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point with joint values (rho, rho, rho), eq. (7), L = 1.
+
+    Args:
+        rho: the joint value of the Q-axis point (rho, rho, rho)
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 14
+
     # Intermediate terms (2)
     _x0 = (rho - 1)*(rho + 1)/(rho*(3 - 2*(rho*rho)).sqrt() + 1)
     _x1 = _x0 + 1
@@ -274,9 +401,18 @@ def qaxis_singular_values_from_rho(rho):
     )
 
 
-def qaxis_singular_values_from_point(p):
+def qaxis_singular_values_from_point(p: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point (p, p, p), eq. (7), L = 1.
+
+    Args:
+        p: the coordinate of the Q-axis point (p, p, p)
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 9
+
     # Intermediate terms (2)
     _x0 = p/(1 - 2*(p*p)).sqrt()
     _x1 = _x0 + 1
@@ -289,9 +425,18 @@ def qaxis_singular_values_from_point(p):
     )
 
 
-def s_point_singular_values(r):
+def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the S- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 20
+
     # Intermediate terms (5)
     _x0 = r - 1
     _x1 = (_x0*_x0)
@@ -307,10 +452,19 @@ def s_point_singular_values(r):
     )
 
 
-def s_point_largest_singular_value(r):
+def s_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of s_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 16
+
     # Intermediate terms (4)
     _x0 = r - 1
     _x1 = (_x0*_x0)
@@ -321,10 +475,19 @@ def s_point_largest_singular_value(r):
     return (-_x0*(2 - _x3).sqrt()/(-_x2).sqrt() - _x3 + 1).sqrt()
 
 
-def r_point_singular_values(r):
+def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the R- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
-    # Intermediate terms (14)
+
+    # Total ops: 67
+
+    # Intermediate terms (15)
     _x0 = r - (2 - (r*r)).sqrt()
     _x1 = (_x0*_x0)
     _x2 = _x1 - 4
@@ -332,10 +495,11 @@ def r_point_singular_values(r):
     _x4 = _x0/_x3.sqrt()
     _x5 = _x4 + 1
     _x6 = 1/_x2
-    _x7 = (_x0*_x0*_x0*_x0)/(_x2*_x2)
-    _x8 = (_x0*_x0*_x0)
+    _x14 = _x1/_x2
+    _x7 = (_x14*_x14)
+    _x8 = _x0*_x1
     _x9 = 1/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt())
-    _x10 = _x4*(-(_x0*_x0*_x0*_x0*_x0*_x0)/(_x2*_x2*_x2) - 4*(_x0*_x0*_x0*_x0*_x0)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x6 - 12*_x4 - 2*_x7 + 16*_x8*_x9 + 12).sqrt()
+    _x10 = _x4*(-4*_x0*(_x1*_x1)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x6 - (_x14*_x14*_x14) - 12*_x4 - 2*_x7 + 16*_x8*_x9 + 12).sqrt()
     _x11 = _x1*_x6 + 2*_x4 + _x7 - 2*_x8*_x9 - 2
     _x12 = 1/(_x5*(1 - _x4))
     _x13 = (flint.arb(1)/2)*flint.arb(2).sqrt()
@@ -348,28 +512,47 @@ def r_point_singular_values(r):
     )
 
 
-def r_point_largest_singular_value(r):
+def r_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of r_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
-    # Intermediate terms (9)
+
+    # Total ops: 59
+
+    # Intermediate terms (10)
     _x0 = r - (2 - (r*r)).sqrt()
     _x1 = (_x0*_x0)
     _x2 = _x1 - 4
     _x3 = -_x2
     _x4 = _x0/_x3.sqrt()
     _x5 = 1/_x2
-    _x6 = (_x0*_x0*_x0*_x0)/(_x2*_x2)
-    _x7 = (_x0*_x0*_x0)
+    _x9 = _x1/_x2
+    _x6 = (_x9*_x9)
+    _x7 = _x0*_x1
     _x8 = 1/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt())
 
     # Output terms
-    return (flint.arb(1)/2)*flint.arb(2).sqrt()*((-_x1*_x5 - _x4*(-(_x0*_x0*_x0*_x0*_x0*_x0)/(_x2*_x2*_x2) - 4*(_x0*_x0*_x0*_x0*_x0)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x5 - 12*_x4 - 2*_x6 + 16*_x7*_x8 + 12).sqrt() - 2*_x4 - _x6 + 2*_x7*_x8 + 2)/((1 - _x4)*(_x4 + 1))).sqrt()
+    return (flint.arb(1)/2)*flint.arb(2).sqrt()*((-_x1*_x5 - _x4*(-4*_x0*(_x1*_x1)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x5 - 12*_x4 - 2*_x6 + 16*_x7*_x8 - (_x9*_x9*_x9) + 12).sqrt() - 2*_x4 - _x6 + 2*_x7*_x8 + 2)/((1 - _x4)*(_x4 + 1))).sqrt()
 
 
-def q_point_singular_values(r):
+def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the Q- point whose x joint is at the limit r (Section 5.1), L = 1.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        a tuple of 3 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 17
+
     # Intermediate terms (3)
     _x0 = r - (3 - 2*(r*r)).sqrt()
     _x1 = _x0/(9 - 2*(_x0*_x0)).sqrt()
@@ -383,10 +566,19 @@ def q_point_singular_values(r):
     )
 
 
-def q_point_largest_singular_value(r):
+def q_point_largest_singular_value(r: Ball) -> Ball:
     """The largest of q_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
     both where it uses it).
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 14
+
     # Intermediate terms (1)
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
@@ -394,65 +586,133 @@ def q_point_largest_singular_value(r):
     return -2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1
 
 
-def r_point_other_joint(r):
+def r_point_other_joint(r: Ball) -> Ball:
     """The third joint value rho_2 of the R- point, eq. (20), L = 1.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 7
+
     # Intermediate terms (0)
 
     # Output terms
     return r.sqrt()*(2 - (r*r)).sqrt().sqrt()
 
 
-def s_point_other_joint(r):
+def s_point_other_joint(r: Ball) -> Ball:
     """The other two joint values rho_2 of the S- point, eq. (24), L = 1.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
-    # Intermediate terms (0)
 
-    # Output terms
-    return (1 - ((r - 1)*(r - 1))).sqrt()
+    # Total ops: 5
 
-
-def symmetric_rho_max(mu):
-    """Upper joint limit of the symmetric bounds [mu, 1/mu] over W_rho, the Q+ bound (36a).
-    """
-    # Intermediate terms (0)
-
-    # Output terms
-    return -flint.arb(1)/2*flint.arb(2).sqrt()*(mu - 3)/(((mu - 1)*(mu - 1)) + 2).sqrt()
-
-
-def symmetric_rho_min_q(mu):
-    """Lower joint limit from Q- for [mu, 1/mu] over W_rho, the Q- bound of (36b).
-    """
-    # Intermediate terms (0)
-
-    # Output terms
-    return (flint.arb(1)/2)*flint.arb(2).sqrt()*(3*mu - 1)/(2*(mu*mu) + ((mu - 1)*(mu - 1))).sqrt()
-
-
-def symmetric_rho_min_r(mu):
-    """Lower joint limit from R- for [mu, 1/mu] over W_rho, the R- bound of (36b).
-    """
-    # Intermediate terms (0)
-
-    # Output terms
-    return mu/(((mu - 1)*(mu - 1)) + 1).sqrt()
-
-
-def mu_star_equation(mu):
-    """Q- bound minus R- bound of (36b): mu* is its root in (1/3, 1), positive above it.
-    """
     # Intermediate terms (1)
-    _x0 = ((mu - 1)*(mu - 1))
+    _x0 = r - 1
+
+    # Output terms
+    return (1 - (_x0*_x0)).sqrt()
+
+
+def symmetric_rho_max(mu: Ball) -> Ball:
+    """Upper joint limit of the symmetric bounds [mu, 1/mu] over W_rho, the Q+ bound (36a).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        the value, enclosed when the arguments are balls
+    """
+
+    # Total ops: 12
+
+    # Intermediate terms (1)
+    _x0 = mu - 1
+
+    # Output terms
+    return -flint.arb(1)/2*flint.arb(2).sqrt()*(mu - 3)/((_x0*_x0) + 2).sqrt()
+
+
+def symmetric_rho_min_q(mu: Ball) -> Ball:
+    """Lower joint limit from Q- for [mu, 1/mu] over W_rho, the Q- bound of (36b).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        the value, enclosed when the arguments are balls
+    """
+
+    # Total ops: 14
+
+    # Intermediate terms (1)
+    _x0 = mu - 1
+
+    # Output terms
+    return (flint.arb(1)/2)*flint.arb(2).sqrt()*(3*mu - 1)/((_x0*_x0) + 2*(mu*mu)).sqrt()
+
+
+def symmetric_rho_min_r(mu: Ball) -> Ball:
+    """Lower joint limit from R- for [mu, 1/mu] over W_rho, the R- bound of (36b).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        the value, enclosed when the arguments are balls
+    """
+
+    # Total ops: 6
+
+    # Intermediate terms (1)
+    _x0 = mu - 1
+
+    # Output terms
+    return mu/((_x0*_x0) + 1).sqrt()
+
+
+def mu_star_equation(mu: Ball) -> Ball:
+    """Q- bound minus R- bound of (36b): mu* is its root in (1/3, 1), positive above it.
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        the value, enclosed when the arguments are balls
+    """
+
+    # Total ops: 19
+
+    # Intermediate terms (2)
+    _x1 = mu - 1
+    _x0 = (_x1*_x1)
 
     # Output terms
     return -mu/(_x0 + 1).sqrt() + (flint.arb(1)/2)*flint.arb(2).sqrt()*(3*mu - 1)/(_x0 + 2*(mu*mu)).sqrt()
 
 
-def rho_sr_equation(r):
+def rho_sr_equation(r: Ball) -> Ball:
     """Largest singular value at S- minus that at R-: rho_SR is its root (27).
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
-    # Intermediate terms (12)
+
+    # Total ops: 76
+
+    # Intermediate terms (14)
     _x0 = r - 1
     _x1 = (_x0*_x0)
     _x2 = _x1 - 1
@@ -463,17 +723,28 @@ def rho_sr_equation(r):
     _x7 = 1/_x6.sqrt()
     _x8 = _x5*_x7
     _x9 = (_x5*_x5)/_x6
-    _x10 = (_x5*_x5*_x5*_x5)/(_x6*_x6)
-    _x11 = (_x5*_x5*_x5)/(_x6.sqrt()*_x6.sqrt()*_x6.sqrt())
+    _x12 = (_x5*_x5)
+    _x13 = _x12/_x6
+    _x10 = (_x13*_x13)
+    _x11 = _x12*_x5/(_x6.sqrt()*_x6.sqrt()*_x6.sqrt())
 
     # Output terms
-    return -flint.arb(1)/2*flint.arb(2).sqrt()*((-_x10 - 2*_x11 + _x8*(-2*_x10 - 16*_x11 + (_x5*_x5*_x5*_x5*_x5*_x5)/(_x6*_x6*_x6) + 4*(_x5*_x5*_x5*_x5*_x5)/(_x6.sqrt()*_x6.sqrt()*_x6.sqrt()*_x6.sqrt()*_x6.sqrt()) + 12*_x8 - 7*_x9 + 12).sqrt() + 2*_x8 + _x9 + 2)/((1 - _x8)*(-_x4*_x7 + 1))).sqrt() + (-_x0*(2 - _x3).sqrt()/(-_x2).sqrt() - _x3 + 1).sqrt()
+    return -flint.arb(1)/2*flint.arb(2).sqrt()*((-_x10 - 2*_x11 + _x8*(-2*_x10 - 16*_x11 + 4*(_x12*_x12)*_x5/(_x6.sqrt()*_x6.sqrt()*_x6.sqrt()*_x6.sqrt()*_x6.sqrt()) + (_x13*_x13*_x13) + 12*_x8 - 7*_x9 + 12).sqrt() + 2*_x8 + _x9 + 2)/((1 - _x8)*(-_x4*_x7 + 1))).sqrt() + (-_x0*(2 - _x3).sqrt()/(-_x2).sqrt() - _x3 + 1).sqrt()
 
 
-def rho_rq_equation(r):
+def rho_rq_equation(r: Ball) -> Ball:
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
-    # Intermediate terms (10)
+
+    # Total ops: 73
+
+    # Intermediate terms (12)
     _x0 = (r*r)
     _x1 = r - (3 - 2*_x0).sqrt()
     _x2 = r - (2 - _x0).sqrt()
@@ -482,16 +753,27 @@ def rho_rq_equation(r):
     _x5 = 1/_x4.sqrt()
     _x6 = _x3*_x5
     _x7 = (_x3*_x3)/_x4
-    _x8 = (_x3*_x3*_x3*_x3)/(_x4*_x4)
-    _x9 = (_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt())
+    _x10 = (_x3*_x3)
+    _x11 = _x10/_x4
+    _x8 = (_x11*_x11)
+    _x9 = _x10*_x3/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt())
 
     # Output terms
-    return 2*_x1/(9 - 2*(_x1*_x1)).sqrt() + (flint.arb(1)/2)*flint.arb(2).sqrt()*((_x6*((_x3*_x3*_x3*_x3*_x3*_x3)/(_x4*_x4*_x4) + 4*(_x3*_x3*_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()) + 12*_x6 - 7*_x7 - 2*_x8 - 16*_x9 + 12).sqrt() + 2*_x6 + _x7 - _x8 - 2*_x9 + 2)/((1 - _x6)*(-_x2*_x5 + 1))).sqrt() - 1
+    return 2*_x1/(9 - 2*(_x1*_x1)).sqrt() + (flint.arb(1)/2)*flint.arb(2).sqrt()*((_x6*(4*(_x10*_x10)*_x3/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()) + (_x11*_x11*_x11) + 12*_x6 - 7*_x7 - 2*_x8 - 16*_x9 + 12).sqrt() + 2*_x6 + _x7 - _x8 - 2*_x9 + 2)/((1 - _x6)*(-_x2*_x5 + 1))).sqrt() - 1
 
 
-def strategy1_equation(mu):
+def strategy1_equation(mu: Ball) -> Ball:
     """1 + p(Q+) - sqrt(3/2), chi(Q+) = (mu - 1)/2: strategy 1's rho_max minus the singular sqrt(3/2) (Section 5.3).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 13
+
     # Intermediate terms (1)
     _x0 = mu - 1
 
@@ -499,9 +781,18 @@ def strategy1_equation(mu):
     return -flint.arb(1)/2*_x0/((flint.arb(1)/2)*(_x0*_x0) + 1).sqrt() - flint.arb(1)/2*flint.arb(6).sqrt() + 1
 
 
-def s_point_smallest_factor(r):
+def s_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the S- point of joint limit r: 1/s_point_largest_singular_value.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 17
+
     # Intermediate terms (4)
     _x0 = r - 1
     _x1 = (_x0*_x0)
@@ -512,27 +803,46 @@ def s_point_smallest_factor(r):
     return 1/(-_x0*(2 - _x3).sqrt()/(-_x2).sqrt() - _x3 + 1).sqrt()
 
 
-def r_point_smallest_factor(r):
+def r_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the R- point of joint limit r: 1/r_point_largest_singular_value.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
-    # Intermediate terms (9)
+
+    # Total ops: 58
+
+    # Intermediate terms (10)
     _x0 = r - (2 - (r*r)).sqrt()
     _x1 = (_x0*_x0)
     _x2 = _x1 - 4
     _x3 = -_x2
     _x4 = _x0/_x3.sqrt()
     _x5 = 1/_x2
-    _x6 = (_x0*_x0*_x0*_x0)/(_x2*_x2)
-    _x7 = (_x0*_x0*_x0)
+    _x9 = _x1/_x2
+    _x6 = (_x9*_x9)
+    _x7 = _x0*_x1
     _x8 = 1/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt())
 
     # Output terms
-    return flint.arb(2).sqrt()/((-_x1*_x5 - _x4*(-(_x0*_x0*_x0*_x0*_x0*_x0)/(_x2*_x2*_x2) - 4*(_x0*_x0*_x0*_x0*_x0)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x5 - 12*_x4 - 2*_x6 + 16*_x7*_x8 + 12).sqrt() - 2*_x4 - _x6 + 2*_x7*_x8 + 2)/((1 - _x4)*(_x4 + 1))).sqrt()
+    return flint.arb(2).sqrt()/((-_x1*_x5 - _x4*(-4*_x0*(_x1*_x1)/(_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()*_x3.sqrt()) + 7*_x1*_x5 - 12*_x4 - 2*_x6 + 16*_x7*_x8 - (_x9*_x9*_x9) + 12).sqrt() - 2*_x4 - _x6 + 2*_x7*_x8 + 2)/((1 - _x4)*(_x4 + 1))).sqrt()
 
 
-def q_point_smallest_factor(r):
+def q_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the Q- point of joint limit r: 1/q_point_largest_singular_value.
+
+    Args:
+        r: the joint limit r
+
+    Returns:
+        the value, enclosed when the arguments are balls
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
@@ -540,9 +850,18 @@ def q_point_smallest_factor(r):
     return 1/(-2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1)
 
 
-def prop1_upper_cube(mu):
+def prop1_upper_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-upper (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        a tuple of 2 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 18
+
     # Intermediate terms (2)
     _x0 = 1 - 1/mu
     _x1 = mu - 1
@@ -554,9 +873,18 @@ def prop1_upper_cube(mu):
     )
 
 
-def prop1_lower_cube(mu):
+def prop1_lower_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-lower (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        a tuple of 2 values, each enclosed when the arguments are balls
     """
+
+    # Total ops: 14
+
     # Intermediate terms (2)
     _x0 = mu - 1
     _x1 = (_x0*_x0)
@@ -568,13 +896,23 @@ def prop1_lower_cube(mu):
     )
 
 
-def corollary_q_cube(mu):
+def corollary_q_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-q (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        a tuple of 2 values, each enclosed when the arguments are balls
     """
-    # Intermediate terms (4)
+
+    # Total ops: 30
+
+    # Intermediate terms (5)
     _x0 = flint.arb(2).sqrt()
     _x1 = 3*mu - 1
-    _x2 = ((mu - 1)*(mu - 1))
+    _x4 = mu - 1
+    _x2 = (_x4*_x4)
     _x3 = _x2 + 2*(mu*mu)
 
     # Output terms
@@ -584,11 +922,21 @@ def corollary_q_cube(mu):
     )
 
 
-def corollary_r_cube(mu):
+def corollary_r_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-r (strategy_cubes in derivations/enclosures.py).
+
+    Args:
+        mu: the transmission bound mu
+
+    Returns:
+        a tuple of 2 values, each enclosed when the arguments are balls
     """
-    # Intermediate terms (2)
-    _x0 = ((mu - 1)*(mu - 1))
+
+    # Total ops: 26
+
+    # Intermediate terms (3)
+    _x2 = mu - 1
+    _x0 = (_x2*_x2)
     _x1 = _x0 + 1
 
     # Output terms

@@ -1,8 +1,10 @@
 """The command line: outputs, JSON, and one-line errors with exit status 2."""
 
 import json
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -43,6 +45,14 @@ def test_ik_and_dk_invert_each_other(capsys):
     assert json.loads(out)["p"] == pytest.approx([0.1, -0.2, 0.3], abs=1e-12)
 
 
+def test_dk_answers_a_regular_pose_next_to_the_parallel_singularity(capsys):
+    """The refusal zone is |det J^-1| <= 1e-12 at the solution: this pose (det 2e-6) was refused by a test on the
+    discriminant of (4), quadratic in the distance."""
+    code, out, err = run(capsys, "dk", "1.9946431976703711", "0.13934432260150106", "0.08519173995343472", "--json")
+    assert code == 0 and err == ""
+    assert 1e-6 < abs(json.loads(out)["det_inverse_jacobian"]) < 1e-5
+
+
 @pytest.mark.parametrize(
     "argv, words",
     [
@@ -51,7 +61,7 @@ def test_ik_and_dk_invert_each_other(capsys):
         (["ik", "0.9", "0.9", "0"], "outside the cylinders"),
         (["ik", "0", "0.6", "0.8"], "serial singularity"),
         (["dk", "2", "2", "2"], "outside the region"),
-        (["dk", "1.224744871391589", "1.224744871391589", "1.224744871391589"], "parallel singularity"),
+        (["dk", "6", "24", "24", "--L", "17"], "parallel singularity"),  # exactly on the border of R_L
         (["dk", "1", "1", "__import__('os')"], "finite number"),
         (["nonsense"], "invalid choice"),
         ([], "required"),
@@ -66,6 +76,31 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, words):
 def test_python_dash_m_runs_the_command():
     run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "dk", "1", "1", "1"], capture_output=True, text=True)
     assert run.returncode == 0 and "p = (0, 0, 0)" in run.stdout
+
+
+def test_codegen_writes_the_c_target_that_compiles(capsys, tmp_path):
+    """`orthoglide codegen --target c --out DIR`: the header, the source and the example, byte for byte generated/c/;
+    with a C compiler, they build warning-free and the example runs."""
+    code, out, err = run(capsys, "codegen", "--target", "c", "--out", str(tmp_path / "c"))
+    assert code == 0 and err == ""
+    names = sorted(Path(line).name for line in out.splitlines())
+    assert names == ["example.c", "orthoglide.c", "orthoglide.h"]
+    generated = Path(__file__).resolve().parent.parent / "generated" / "c"
+    assert all((tmp_path / "c" / n).read_bytes() == (generated / n).read_bytes() for n in names)
+    compiler = shutil.which("cc")
+    if compiler is None:
+        pytest.skip("no C compiler (cc) on PATH: the written files are not built")
+    flags = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-O2"]
+    build = subprocess.run([compiler, *flags, "example.c", "orthoglide.c", "-lm", "-o", "example"], cwd=tmp_path / "c", capture_output=True, text=True)
+    assert build.returncode == 0 and build.stderr == ""
+    assert subprocess.run([str(tmp_path / "c" / "example")], capture_output=True, text=True, check=True).stdout.count("\n") == 1001
+
+
+def test_codegen_refuses_a_folder_in_place_of_a_file_before_writing_any(capsys, tmp_path):
+    (tmp_path / "orthoglide.h").mkdir()
+    code, out, err = run(capsys, "codegen", "--target", "c", "--out", str(tmp_path))
+    assert code == 2 and out == "" and err.count("\n") == 1 and "--out" in err and "not a regular file" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["orthoglide.h"]
 
 
 # the examples of the help that write files or take long (report, figures, certify --record, the default volume)

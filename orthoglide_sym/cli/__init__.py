@@ -20,7 +20,9 @@ from ..errors import OrthoglideError
 from .support import Parser, UsageError
 
 # in the order of the paper
-SUBCOMMANDS = ("verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures", "notebooks")
+SUBCOMMANDS = (
+    "verify", "ik", "dk", "qaxis", "indices", "constants", "design", "certify", "workspace", "sensitivity", "report", "figures", "notebooks", "codegen"
+)
 
 
 def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
