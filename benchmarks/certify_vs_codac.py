@@ -102,7 +102,7 @@ def codac_rounding() -> Iterator[None]:
 MUS = (Fraction(2, 5), Fraction(27, 50), Fraction(4, 5))  # problem 2
 MU_HALF_WIDTH = Fraction(1, 2**21)  # our side of problem 2 proves mu in [mu - h, mu + h]
 SWITCH_BOX = (Fraction(2397, 10000), Fraction(6, 5))  # problem 3: at the switch of the minimiser of (27) from R- to Q-
-WIDTH = Fraction(5, 10**9)  # problem 3: the width of both enclosures of mu_min
+WIDTH = Fraction(5, 10**9)  # problem 3: the width of both enclosures of mu_min (that of indices --certify)
 BUDGET = 120.0  # seconds of SIVIA runs a problem may take on Codac's side
 MAX_NODES = 4_000_000  # the largest paving a SIVIA run may build (about 2 GB)
 EXACT = 2**53  # integers Codac takes exactly (binary64)
@@ -364,23 +364,20 @@ def decimal_below(value: Fraction, digits: int = 12) -> Fraction:
 
 
 def codac_problem_3(ours: list[Row], budget: float) -> list[Row]:
-    from orthoglide_sym import indices
-
-    lo, hi = SWITCH_BOX
-    search = indices.global_indices(float(lo), float(hi))
+    search, searching = sampled_minimum()
     point = [Fraction(v) for v in search.where_min]
-    upper = decimal_below(Fraction(search.mu_min)) + Fraction(1, 10**12)  # mu at the search's minimiser, rounded up
+    upper = decimal_below(Fraction(search.mu_min)) + Fraction(1, 10**12)  # mu at the sampled minimiser, rounded up
     lower = decimal_below(upper - WIDTH)
     at_upper, at_lower = level_function(upper), level_function(lower)
     with codac_rounding():
         start = time.perf_counter()
         minors = at_upper.eval(codac.IntervalVector([[float(v), float(v)] for v in point]))  # the point's floats are exact
         upper_proved = any(minors[k].ub() < 0 for k in range(3))  # U^-2 I - M is not positive definite there: mu <= U
-        seconds = time.perf_counter() - start
+        seconds = searching + time.perf_counter() - start
     run, spent = sivia_decide([SWITCH_BOX] * 3, at_lower, positive(3), 0.0, budget)
     verdict = "enclosed" if run.proves_all and upper_proved else "refuted" if run.refutes else "undecided"
     detail = (f"[{float(lower):.12f}, {float(upper):.12f}]{'' if upper_proved else ' (upper end not proved)'}; "
-              f"SIVIA eps = {run.eps:.3g}, spent {spent + seconds:.3g} s")
+              f"SIVIA eps = {run.eps:.3g}, spent {spent + seconds:.3g} s; sampled search {searching:.3g} s included")
     return [Row(PROBLEM_3, "codac", run.nodes + 1, run.inner, run.bound, run.seconds + seconds, verdict, detail)]
 
 
@@ -422,15 +419,29 @@ def ours_problem_2() -> list[Row]:
     return rows
 
 
-def ours_problem_3() -> list[Row]:
-    from orthoglide_sym.certify.extremes import MAX_BOXES, certified_extreme
+def sampled_minimum() -> tuple[Any, float]:
+    """(the sampled search of `orthoglide indices` on problem 3's box, its seconds): both tools start from its minimiser."""
+    from orthoglide_sym import indices
 
     lo, hi = SWITCH_BOX
-    extreme, seconds = timed(lambda: certified_extreme("transmission", "min", "joint", lo, hi, None, WIDTH, MAX_BOXES))
+    return timed(lambda: indices.global_indices(float(lo), float(hi)))
+
+
+def ours_problem_3() -> list[Row]:
+    """What `orthoglide indices --certify` runs for mu_min: the certified extreme, the sampled minimiser as a hint."""
+    from orthoglide_sym.certify.extremes import certified_extreme
+    from orthoglide_sym.certify.indices import MAX_BOXES
+    from orthoglide_sym.certify.indices import WIDTH as INDICES_WIDTH
+
+    assert WIDTH == INDICES_WIDTH, "problem 3 is asked to the width of indices --certify"
+    lo, hi = SWITCH_BOX
+    search, searching = sampled_minimum()
+    extreme, seconds = timed(lambda: certified_extreme("transmission", "min", "joint", lo, hi, None, WIDTH, MAX_BOXES, [search.where_min]))
     interval = extreme.interval()
     verdict = "enclosed" if extreme.complete else "undecided"
     fraction = (1.0, 0.0) if extreme.complete else (None, None)
-    return [Row(PROBLEM_3, "orthoglide", extreme.boxes, *fraction, seconds, verdict, f"[{interval['lower']}, {interval['upper']}]")]
+    detail = f"[{interval['lower']}, {interval['upper']}], {extreme.reduced} boxes reduced to faces; sampled search {searching:.3g} s included"
+    return [Row(PROBLEM_3, "orthoglide", extreme.boxes, *fraction, searching + seconds, verdict, detail)]
 
 
 # --------------------------------------------------------------------------- the table
