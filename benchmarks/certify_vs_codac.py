@@ -1,6 +1,6 @@
 """The certification engine against a peer: Codac's interval set inversion (SIVIA) on the same problems (not a test).
 
-    python benchmarks/certify_vs_codac.py [--json] [--only 1|2|3] [--budget SECONDS]
+    python benchmarks/certify_vs_codac.py [--json] [--only 1|2|3] [--budget SECONDS] [--depth N]
 
 Needs the extra `peer` (`pip install -e ".[peer]"`: Codac; SymPy and python-flint come with `test`). Without
 Codac it says so on stderr and runs this project's side only.
@@ -65,6 +65,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the derivations, from a source checkout
 
 from orthoglide_sym import certify  # noqa: E402
+from orthoglide_sym.certify.transmission import MAX_DEPTH_LIMIT  # noqa: E402
 from orthoglide_sym.design import criterion, unit_limits  # noqa: E402
 
 
@@ -406,10 +407,10 @@ def ours_problem_1() -> list[Row]:
     return rows
 
 
-def ours_problem_2() -> list[Row]:
+def ours_problem_2(depth: int = certify.MAX_DEPTH) -> list[Row]:
     rows = []
     for mu in MUS:
-        search, seconds = timed(lambda mu=mu: certify.certify_transmission("prop1", (mu - MU_HALF_WIDTH, mu + MU_HALF_WIDTH), cells=1))
+        search, seconds = timed(lambda mu=mu: certify.certify_transmission("prop1", (mu - MU_HALF_WIDTH, mu + MU_HALF_WIDTH), cells=1, max_depth=depth))
         left = len(search.relaxed) + len(search.undecided)
         undecided = min(1.0, 6 * left / 2**search.max_depth)  # at most (module docstring)
         verdict = "refuted" if search.refuted else "partial" if left else "holds"
@@ -447,10 +448,10 @@ def ours_problem_3() -> list[Row]:
 # --------------------------------------------------------------------------- the table
 
 
-PROBLEMS: dict[str, tuple[Callable[[], list[Row]], Callable[[list[Row], float], list[Row]]]] = {
-    "1": (ours_problem_1, codac_problem_1),
+PROBLEMS: dict[str, tuple[Callable[[int], list[Row]], Callable[[list[Row], float], list[Row]]]] = {
+    "1": (lambda depth: ours_problem_1(), codac_problem_1),  # the depth limit is problem 2's
     "2": (ours_problem_2, codac_problem_2),
-    "3": (ours_problem_3, codac_problem_3),
+    "3": (lambda depth: ours_problem_3(), codac_problem_3),
 }
 
 
@@ -486,13 +487,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true", help="print the rows as a JSON list")
     parser.add_argument("--only", choices=sorted(PROBLEMS), action="append", help="run only this problem (repeatable)")
     parser.add_argument("--budget", type=float, default=BUDGET, help=f"seconds of SIVIA runs per problem on Codac's side (default {BUDGET:g})")
+    parser.add_argument("--depth", type=int, default=certify.MAX_DEPTH, choices=range(1, MAX_DEPTH_LIMIT + 1), metavar="N",
+                        help=f"problem 2: the depth limit of our branch and bound (default {certify.MAX_DEPTH}); Codac is run to the coverage it reaches")
     args = parser.parse_args(argv)
     if codac is None:
         print("Codac is not installed (pip install -e \".[peer]\"): this project's side only, no comparison", file=sys.stderr)
     rows: list[Row] = []
     for key in args.only or sorted(PROBLEMS):
         ours, peer = PROBLEMS[key]
-        mine = ours()
+        mine = ours(args.depth)
         rows += mine
         if codac is not None:
             rows += peer(mine, args.budget)
