@@ -116,8 +116,6 @@ def _box_claim(kind: str, c: dict) -> Claim:
         f"vertex in t: {c['uncertified_by_nearest_vertex']}); {len(c['relaxed'])} of them are proved with the bounds relaxed to "
         f"[(1 - {eps}) mu, 1/((1 - {eps}) mu)], a weaker statement"
     )
-    branches = c.get("branches", [])
-    cells = {b: sum(1 for *_, x in branches if x == b) for b in {x for *_, x in branches}}
     return verdict_from(
         f"{kind}-certified",
         section,
@@ -131,9 +129,9 @@ def _box_claim(kind: str, c: dict) -> Claim:
         evidence=(
             f"branch and bound ({RECORD}) over (mu, t), p = p_min(mu) + t (p_max(mu) - p_min(mu)), t in [0, 1]^3, restricted "
             f"to t_x <= t_y <= t_z (permutation symmetry); {c['mu_cells']} initial mu cells, centred form in mu; "
-            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The cube's formula is taken per mu cell on the branch "
-            f"proved there (cells by branch: {cells}; for the Corollary the sign of Q- bound - R- bound, generated mu_star_equation, "
-            "proved on each cell; the cell holding mu* uses the larger of the two). The bound is attained at Q+ (and Q-), so boxes "
+            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The cube's formula is taken per mu cell (Proposition 1: "
+            "cut at mu = 1/2; the Corollary: the Q- bound above the certified enclosure of mu*, the R- bound below it, the larger of "
+            "the two on the cell holding it). The bound is attained at Q+ (and Q-), so boxes "
             "touching them cannot be decided strictly; a box is refuted when its centre or a Q vertex in it certainly violates the bounds"
         ),
     )
@@ -142,6 +140,7 @@ def _box_claim(kind: str, c: dict) -> Claim:
 # --------------------------------------------------------------------------- Section 5.2 from the certified extremes
 
 F = Fraction
+ATTAINED = F(1, 10**12)  # an extreme certified to lie this close to a bound it attains counts as meeting it (stated in the claims)
 FAMILY_OF_BRANCH = {"S-": "face-", "R-": "edge-", "Q-": "Q-", "Q+": "Q+"}  # the family of points each branch of (27) names
 DIGITS = 30
 
@@ -453,7 +452,9 @@ def _symmetric_claim(entries: list[dict]) -> Claim:
     for e in entries:
         mu = F(e["mu"])
         low, high = e["mu_min"], e["mu_max"]
-        within = F(low["lower"]) >= mu and high["upper"] is not None and F(high["upper"]) <= 1 / mu
+        # the bounds are attained (at Q+, and at Q- above mu*), so equality with them is not provable by enclosures: within
+        # means inside [mu, 1/mu] widened by ATTAINED (the record's outward rounding to 15 decimals alone adds 1e-15)
+        within = F(low["lower"]) >= mu - ATTAINED and high["upper"] is not None and F(high["upper"]) <= 1 / mu + ATTAINED
         near = F(high["upper"]) - 1 / mu < F(1, 10**6) if high["upper"] is not None else False  # 1/mu attained
         pair = "(Q+, Q-)" if _mp(mu) >= star else "(Q+, R-)"
         binding_low = low["family"] == "Q-" and F(low["lower"]) - mu < F(1, 10**6)
@@ -473,7 +474,8 @@ def _symmetric_claim(entries: list[dict]) -> Claim:
         method="certified",
         evidence=(
             f"{RECORD}: the limits of (36) from the generated bounds, rounded inward to rationals, and certified mu_min, mu_max over "
-            "their W_rho; 'binding' = the bound 1/mu reached by mu_max within 1e-6 and, for mu >= mu*, mu reached by mu_min at Q- "
+            "their W_rho; 'within' = inside [mu, 1/mu] up to 1e-12 (the bounds are attained, so an enclosure cannot prove equality); "
+            "'binding' = the bound 1/mu reached by mu_max within 1e-6 and, for mu >= mu*, mu reached by mu_min at Q- "
             "(below mu*, mu_min stays above mu)"
         ),
     )

@@ -24,7 +24,7 @@ NOT_REPRODUCED = "not-reproduced"
 PENDING = "pending"
 DEFINITION = "definition"  # the paper defines, nothing to check: never counted as confirmed
 UNDECIDED = "undecided"  # a certificate proved part of the statement and left the rest neither proved nor refuted
-VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, UNDECIDED, DEFINITION)
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, DEFINITION, UNDECIDED)
 METHODS = ("symbolic", "numeric", "certified", "definition")
 
 NUMERIC_DIGITS = 50
@@ -59,10 +59,10 @@ class Claim:
             raise ValueError(f"{self.id}: an erratum needs its corrected form")
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
-        if (self.verdict == DEFINITION) != (self.method == "definition"):
-            raise ValueError(f"{self.id}: a definition has verdict and method 'definition', and only a definition has")
         if self.verdict == UNDECIDED and not self.domain:
             raise ValueError(f"{self.id}: an undecided claim needs the domain where it is proved")
+        if (self.verdict == DEFINITION) != (self.method == "definition"):
+            raise ValueError(f"{self.id}: a definition has verdict and method 'definition', and only a definition has")
 
     def as_dict(self) -> dict[str, object]:
         return asdict(self)

@@ -189,7 +189,7 @@ def markdown(doc: Document) -> str:
 # ---------------------------------------------------------------------------- HTML (MathML)
 
 TONES = {"confirmed": "#1a7f37", "erratum": "#cf222e", "domain-restricted": "#9a6700", "not-reproduced": "#bc4c00", "pending": "#0969da",
-         "definition": "#8250df"}
+         "definition": "#8250df", "undecided": "#6e7781"}
 OTHER_TONE = "#57606a"  # a verdict without a tone of its own
 
 STYLE = """

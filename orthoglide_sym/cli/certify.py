@@ -111,13 +111,15 @@ def run(args: argparse.Namespace) -> None:
 
 def register(sub: Any) -> None:
     p = command(sub, "certify", "rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularities, "
-                "and the certified extremes of Section 5.2 (sections)",
+                "and the certified extremes of Section 5.2 that settle (27) and its branch conditions (sections)",
                 units="joint values in units of L (L = 1); the prototype's joint spaces as designed for mu = 0.5",
-                examples=["certify --what constants", "certify --what singularity --json", "certify --record derivations/certificates.json"])
+                examples=["certify --what constants", "certify --what singularity --json", "certify --record derivations/certificates.json",
+                          "certify --what sections --record derivations/certificates.json"])
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all; sections: the switch points of (27), "
-                   "the branch conditions and the grid of certified indices, several minutes)")
+                   "the branch conditions and the grid of certified indices, tens of minutes)")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
-                   "replaced whole; with a single --what: that entry of the existing record FILE is updated); '-' prints it instead of the summary")
+                   "replaced whole; with a single --what, that entry of the existing record FILE is replaced); '-' prints it instead "
+                   "of the summary")
     runs(p, run)

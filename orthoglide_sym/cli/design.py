@@ -97,9 +97,9 @@ def csv_table(records: list[dict[str, Any]]) -> str:
 
 
 def run(args: argparse.Namespace) -> None:
-    given = {name: getattr(args, name) for name in CRITERIA}
     if args.certify and args.csv:
-        raise InputError("--certify prints its certificates as text or JSON: give it without --csv")
+        raise InputError("--certify prints its certificates with the text table or --json, not --csv")
+    given = {name: getattr(args, name) for name in CRITERIA}
     designs: Sweep[Design] = sweep(args.cube, strategy=args.strategy, **given)
     several = len(designs) > 1
     if args.csv:
@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> None:
     if args.certify:
         from .certified import certified_design  # python-flint only when asked for
 
-        for k, (d, entry) in enumerate(zip(designs, data)):
+        for d, entry, k in zip(designs, data, range(len(texts))):
             certificates, lines = certified_design(d)
             for strategy, certificate in zip(entry["strategies"], certificates):
                 strategy["certificate"] = certificate
@@ -137,9 +137,9 @@ def register(sub: Any) -> None:
     p.add_argument("--manipulability", **value, metavar="D", help="lower bound on the manipulability, 0 < D < 1 (eq. 10)")
     p.add_argument("--condition", **value, metavar="K", help="upper bound on the condition number, K > 1 (eq. 12)")
     p.add_argument("--strategy", type=_strategy, metavar="N", help="1, 2 or 3 (default: all three)")
-    p.add_argument("--certify", action="store_true",
-                   help="also prove the design's transmission factors over its cube and joint space (arb branch and bound; needs python-flint)")
     output = p.add_mutually_exclusive_group()
     output.add_argument("--json", action="store_true", help="print JSON: one design, or a list of them for several values")
     output.add_argument("--csv", action="store_true", help="print a CSV table: one row a strategy of each design, full precision")
+    p.add_argument("--certify", action="store_true", help="also prove each design's transmission factors over its cube and joint "
+                   "space (arb branch and bound, about a minute for three strategies; needs python-flint)")
     runs(p, run)

@@ -17,7 +17,7 @@ def run(args: argparse.Namespace) -> None:
         lines.append("mu_max: W_rho holds a parallel singularity (rho_max >= sqrt(3/2) L): no finite bound")
     else:
         lines.append(f"mu_max = {g.mu_max:.10g} at {g.critical_max}, rho = {fmt(g.where_max or ())}")
-    data: dict[str, Any] = g.to_dict()
+    data = g.to_dict()
     if args.certify:
         from .certified import certified_indices  # python-flint only when asked for
 
