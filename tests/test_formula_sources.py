@@ -18,17 +18,19 @@ from pathlib import Path
 RUNTIME = Path(__file__).resolve().parent.parent / "orthoglide_sym"
 CALLS = {"sqrt", "cbrt", "hypot", "power", "float_power"}
 
-# certify/formulas.py holds the hand-typed formulas the arb proofs evaluate (eqs. 17, 22, 26, 36 on balls,
-# J^-1 J^-T at a point); they are to be printed by the arb backend of derivations/codegen.py, whose
-# output the scan covers as part of generated/. Until then that one file is outside the scan.
-EXCLUDED = {"certify/formulas.py"}
-
 ALLOWED = {
     ("workspace.py", "_directions"): "the quadrature's unit directions: sin of the polar angle from its cosine",
     ("workspace.py", "_ray_volumes"): "volume of the ball of radius r as a fraction of the unit ball, r^3",
     ("workspace.py", "volume"): "the quadrature grid: n x 2n directions for the requested number of samples",
     ("workspace.py", "_mean"): "the error bar: the standard error of a mean of replicates, s / sqrt(count)",
     ("plotting/figures.py", "_label_positions"): "distances in axes coordinates between the places of contour labels (their layout)",
+    # certify/: the formulas the proofs evaluate are generated (generated/enclosures.py); these are operations of its number types
+    ("certify/extremes.py", "_transform"): "an index from a certified eigenvalue bound: a transmission factor is 1/sqrt of an eigenvalue of M",
+    ("certify/intervals.py", "sqrt"): "the square root of an interval, end point by end point",
+    ("certify/taylor.py", "sqrt"): "the square root of a Taylor model",
+    ("certify/matrices.py", "root_of_margin"): "s = sqrt(assembly margin), the argument the generated joint-coordinate functions take",
+    ("certify/matrices.py", "clipped_joint"): "sqrt of the largest assembly margin over a box, the range of s = sqrt(margin)",
+    ("certify/spectra.py", "frobenius"): "the Frobenius norm, sqrt of a sum of squares",
 }
 
 
@@ -75,8 +77,6 @@ def runtime_sites() -> dict[tuple[str, str], list[tuple[int, str]]]:
     out: dict[tuple[str, str], list[tuple[int, str]]] = {}
     for path in sorted(RUNTIME.rglob("*.py")):
         name = path.relative_to(RUNTIME).as_posix()
-        if name in EXCLUDED:
-            continue
         for function, line, code in sites(path.read_text(encoding="utf-8")):
             out.setdefault((name, function), []).append((line, code))
     return out
@@ -92,10 +92,6 @@ def test_runtime_modules_compute_no_formula_of_the_paper():
 
 def test_every_allowed_numeric_helper_is_still_needed():
     assert set(ALLOWED) <= set(runtime_sites()), set(ALLOWED) - set(runtime_sites())
-
-
-def test_the_excluded_file_exists():
-    assert all((RUNTIME / name).is_file() for name in EXCLUDED)
 
 
 def test_the_scan_flags_the_shapes_of_the_paper_formulas():

@@ -32,7 +32,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import InputError
-from ..validate import exact, integer, one_of
+from ..validate import exact, integer, one_of, show
 from . import matrices as mx
 from .balls import bounds, decimal, exact_ball, load_flint, precision
 from .boxes import DIMENSION, ISOTROPIC_JOINTS, Box, Cut, Domain, cube, grid
@@ -128,7 +128,7 @@ def extreme(
     cut = None if rho_sum_max is None else exact("rho_sum_max", rho_sum_max)
     width = exact("width", width)
     if width <= 0:
-        raise InputError(f"width must be positive, got {width}")
+        raise InputError(f"width must be positive, got {show(width)}")
     max_boxes = integer("max_boxes", max_boxes, 1, MAX_BOXES_LIMIT)
     if not lo < hi:
         raise InputError(f"lo must be smaller than hi, got [{_text(lo)}, {_text(hi)}]")

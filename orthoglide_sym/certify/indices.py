@@ -15,7 +15,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..indices import check_joint_limits, global_indices
-from ..validate import exact, integer
+from ..validate import exact, integer, show
 from .extremes import MAX_BOXES_LIMIT, CertifiedExtreme, certified_extreme
 
 WIDTH = Fraction(5, 10**9)  # enclosures of at most this width (outward rounding to 15 decimals adds 2e-15)
@@ -58,7 +58,7 @@ def certify_indices(rho_min: Any, rho_max: Any, L: Any = 1.0, *, width: Any = WI
     lo, hi, length = check_joint_limits(rho_min, rho_max, L)
     w = exact("width", width)
     if w <= 0:
-        raise InputError(f"width must be positive, got {w}")
+        raise InputError(f"width must be positive, got {show(w)}")
     boxes = integer("max_boxes", max_boxes, 1, MAX_BOXES_LIMIT)
     unit_lo, unit_hi = Fraction(lo) / Fraction(length), Fraction(hi) / Fraction(length)
     fast = global_indices(lo, hi, length)  # the sampling search's extremes: hints where to look first

@@ -12,6 +12,7 @@ from ..errors import InputError
 from ..validate import callback, exact, integer, one_of, show
 from . import matrices as mx
 from .balls import ball, load_flint
+from .boxes import DIMENSION
 from .constants import enclose_constants
 
 BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
@@ -20,6 +21,7 @@ MU_RANGE = (Fraction(3, 10), Fraction(19, 20))
 MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 changes branch)
 MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
 MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
+MU_WEIGHT = 4  # a box's width in mu counts this many times when choosing the side to bisect (p moves fast with mu)
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
 
 
@@ -213,9 +215,9 @@ def _nearest_vertex(box: Box) -> str:
 
 
 def _split(box: Box) -> tuple[Box, Box]:
-    """Bisect the widest side (mu counted four times its width: p moves fast with mu)."""
+    """Bisect the widest side (mu counted MU_WEIGHT times its width: p moves fast with mu)."""
     mlo, mhi, tlo, thi = box
-    widths = [4 * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
+    widths = [MU_WEIGHT * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
     k = max(range(4), key=lambda i: widths[i])
     if k == 0:
         mid = (mlo + mhi) / 2
@@ -286,7 +288,7 @@ def certify_transmission(
         total = hi - lo
         done = Fraction(0)
         for a, b, branch in parts:
-            stack: list[tuple[Box, int]] = [((a, b, (Fraction(0),) * 3, (Fraction(1),) * 3), 0)]
+            stack: list[tuple[Box, int]] = [((a, b, (Fraction(0),) * DIMENSION, (Fraction(1),) * DIMENSION), 0)]
             while stack:
                 box, depth = stack.pop()
                 report.processed += 1
