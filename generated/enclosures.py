@@ -16,12 +16,12 @@ def assembly_margin(rx: Ball, ry: Ball, rz: Ball) -> Ball:
     The functions of joint values below take s = sqrt(assembly_margin(rx, ry, rz)) as their last argument.
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 13
@@ -40,13 +40,13 @@ def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball
     t = -(1 + s)/(2 sum rho_k^-2), s = sqrt(assembly_margin).
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
-        s: sqrt(assembly_margin(rx, ry, rz))
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 22
@@ -66,13 +66,13 @@ def axial_parts_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball
     """(p_i - rho_i) at the joint values rho (eq. 4, m = -1): negative, zero only on a serial singularity.
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
-        s: sqrt(assembly_margin(rx, ry, rz))
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 25
@@ -92,13 +92,13 @@ def gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball,
     """M = J^-1 J^-T = D_u K D_u at the joint values rho (eqs. 4, 5; m = -1, L = 1).
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
-        s: sqrt(assembly_margin(rx, ry, rz))
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 43
@@ -133,13 +133,13 @@ def inverse_gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tup
     """N = J^T J = D_w adj(K) D_w / det K at the joint values rho (eqs. 4, 5; m = -1, L = 1).
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
-        s: sqrt(assembly_margin(rx, ry, rz))
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 92
@@ -181,13 +181,13 @@ def inverse_jacobian_det_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> B
     """det J^-1 (eq. 6) at the joint values rho (eq. 4, m = -1, L = 1).
 
     Args:
-        rx: joint value rho_x
+        rx: joint value rho_x (L = 1)
         ry: joint value rho_y
         rz: joint value rho_z
-        s: sqrt(assembly_margin(rx, ry, rz))
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 38
@@ -208,12 +208,12 @@ def axial_squares_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[Ball, Ball, 
     """(rho_i - p_i)^2 = 1 - p_j^2 - p_k^2 of eq. (3), L = 1: positive off the serial singularities.
 
     Args:
-        px: x coordinate of the tool point p
-        py: y coordinate of p
-        pz: z coordinate of p
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 10
@@ -235,12 +235,12 @@ def gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...
     """M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).
 
     Args:
-        px: x coordinate of the tool point p
-        py: y coordinate of p
-        pz: z coordinate of p
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 44
@@ -272,12 +272,12 @@ def inverse_gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, .
     """N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).
 
     Args:
-        px: x coordinate of the tool point p
-        py: y coordinate of p
-        pz: z coordinate of p
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        the 3 x 3 matrix, a tuple of rows; each entry encloses its value when the arguments are balls
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 192
@@ -351,12 +351,12 @@ def inverse_jacobian_det_from_point(px: Ball, py: Ball, pz: Ball) -> Ball:
     """det J^-1 (eq. 6) at the tool point p (eq. 3, s = +1, L = 1).
 
     Args:
-        px: x coordinate of the tool point p
-        py: y coordinate of p
-        pz: z coordinate of p
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 33
@@ -381,10 +381,10 @@ def qaxis_singular_values_from_rho(rho: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point with joint values (rho, rho, rho), eq. (7), L = 1.
 
     Args:
-        rho: the joint value of the Q-axis point (rho, rho, rho)
+        rho: the joint value of the Q-axis point (rho, rho, rho) (L = 1)
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -405,10 +405,10 @@ def qaxis_singular_values_from_point(p: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point (p, p, p), eq. (7), L = 1.
 
     Args:
-        p: the coordinate of the Q-axis point (p, p, p)
+        p: the coordinate of the Q-axis point (p, p, p) (L = 1)
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 9
@@ -429,10 +429,10 @@ def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the S- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 20
@@ -457,10 +457,10 @@ def s_point_largest_singular_value(r: Ball) -> Ball:
     both where it uses it).
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 16
@@ -479,10 +479,10 @@ def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the R- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 67
@@ -517,10 +517,10 @@ def r_point_largest_singular_value(r: Ball) -> Ball:
     both where it uses it).
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 59
@@ -545,10 +545,10 @@ def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the Q- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a tuple of 3 values, each enclosed when the arguments are balls
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -571,10 +571,10 @@ def q_point_largest_singular_value(r: Ball) -> Ball:
     both where it uses it).
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -590,10 +590,10 @@ def r_point_other_joint(r: Ball) -> Ball:
     """The third joint value rho_2 of the R- point, eq. (20), L = 1.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 7
@@ -608,10 +608,10 @@ def s_point_other_joint(r: Ball) -> Ball:
     """The other two joint values rho_2 of the S- point, eq. (24), L = 1.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 5
@@ -627,10 +627,10 @@ def symmetric_rho_max(mu: Ball) -> Ball:
     """Upper joint limit of the symmetric bounds [mu, 1/mu] over W_rho, the Q+ bound (36a).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 12
@@ -646,10 +646,10 @@ def symmetric_rho_min_q(mu: Ball) -> Ball:
     """Lower joint limit from Q- for [mu, 1/mu] over W_rho, the Q- bound of (36b).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -665,10 +665,10 @@ def symmetric_rho_min_r(mu: Ball) -> Ball:
     """Lower joint limit from R- for [mu, 1/mu] over W_rho, the R- bound of (36b).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 6
@@ -684,10 +684,10 @@ def mu_star_equation(mu: Ball) -> Ball:
     """Q- bound minus R- bound of (36b): mu* is its root in (1/3, 1), positive above it.
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 19
@@ -704,10 +704,10 @@ def rho_sr_equation(r: Ball) -> Ball:
     """Largest singular value at S- minus that at R-: rho_SR is its root (27).
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 76
@@ -736,10 +736,10 @@ def rho_rq_equation(r: Ball) -> Ball:
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 73
@@ -766,10 +766,10 @@ def strategy1_equation(mu: Ball) -> Ball:
     """1 + p(Q+) - sqrt(3/2), chi(Q+) = (mu - 1)/2: strategy 1's rho_max minus the singular sqrt(3/2) (Section 5.3).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 13
@@ -785,10 +785,10 @@ def s_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the S- point of joint limit r: 1/s_point_largest_singular_value.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -807,10 +807,10 @@ def r_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the R- point of joint limit r: 1/r_point_largest_singular_value.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 58
@@ -835,10 +835,10 @@ def q_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the Q- point of joint limit r: 1/q_point_largest_singular_value.
 
     Args:
-        r: the joint limit r
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        the value, enclosed when the arguments are balls
+        the value, enclosed like the arguments
     """
 
     # Total ops: 15
@@ -854,10 +854,10 @@ def prop1_upper_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-upper (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a tuple of 2 values, each enclosed when the arguments are balls
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 18
@@ -877,10 +877,10 @@ def prop1_lower_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-lower (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a tuple of 2 values, each enclosed when the arguments are balls
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -900,10 +900,10 @@ def corollary_q_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-q (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a tuple of 2 values, each enclosed when the arguments are balls
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 30
@@ -926,10 +926,10 @@ def corollary_r_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-r (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the transmission bound mu
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a tuple of 2 values, each enclosed when the arguments are balls
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 26

@@ -24,13 +24,13 @@ ALLOWED = {
     ("workspace.py", "volume"): "the quadrature grid: n x 2n directions for the requested number of samples",
     ("workspace.py", "_mean"): "the error bar: the standard error of a mean of replicates, s / sqrt(count)",
     ("plotting/figures.py", "_label_positions"): "distances in axes coordinates between the places of contour labels (their layout)",
-    # certify/: the formulas the proofs evaluate are generated (generated/enclosures.py); these are operations of its number types
-    ("certify/extremes.py", "_transform"): "an index from a certified eigenvalue bound: a transmission factor is 1/sqrt of an eigenvalue of M",
-    ("certify/intervals.py", "sqrt"): "the square root of an interval, end point by end point",
-    ("certify/taylor.py", "sqrt"): "the square root of a Taylor model",
-    ("certify/matrices.py", "root_of_margin"): "s = sqrt(assembly margin), the argument the generated joint-coordinate functions take",
-    ("certify/matrices.py", "clipped_joint"): "sqrt of the largest assembly margin over a box, the range of s = sqrt(margin)",
+    # the proofs (tests/test_certify_formulas.py scans certify/ more strictly, literals included)
+    ("certify/extremes.py", "_transform"): "a transmission factor is 1/sqrt of an eigenvalue of M, the condition number sqrt of one of M (x) N",
+    ("certify/intervals.py", "sqrt"): "the interval rule of sqrt: the square roots of the end points",
+    ("certify/matrices.py", "root_of_margin"): "s = sqrt(assembly margin), the argument the generated joint functions take",
+    ("certify/matrices.py", "clipped_joint"): "the range [0, sqrt(largest margin)] of s over a box",
     ("certify/spectra.py", "frobenius"): "the Frobenius norm, sqrt of a sum of squares",
+    ("certify/taylor.py", "sqrt"): "the Taylor rule of sqrt: value, derivatives and remainder",
 }
 
 

@@ -21,8 +21,8 @@ MU_RANGE = (Fraction(3, 10), Fraction(19, 20))
 MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 changes branch)
 MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
 MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
-MU_WEIGHT = 4  # a box's width in mu counts this many times when choosing the side to bisect (p moves fast with mu)
 EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
+MU_WEIGHT = 4  # a box's mu side counts this many times its width when choosing the side to bisect: p moves fast with mu
 
 
 def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
@@ -215,7 +215,7 @@ def _nearest_vertex(box: Box) -> str:
 
 
 def _split(box: Box) -> tuple[Box, Box]:
-    """Bisect the widest side (mu counted MU_WEIGHT times its width: p moves fast with mu)."""
+    """Bisect the widest side (mu counted four times its width: p moves fast with mu)."""
     mlo, mhi, tlo, thi = box
     widths = [MU_WEIGHT * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
     k = max(range(4), key=lambda i: widths[i])
