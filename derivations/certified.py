@@ -13,28 +13,70 @@ from __future__ import annotations
 import json
 from collections.abc import Iterator
 from fractions import Fraction
+from functools import cache
 from pathlib import Path
 
 import mpmath
 
 from . import global_indices as gi
-from .claims import Claim, verdict_from
+from .claims import CONFIRMED, NOT_REPRODUCED, PENDING, Claim, verdict_from
 
 SOURCE = Path(__file__).resolve().parent / "certificates.json"
 WIDTH = Fraction(1, 10**40)
 RECORD = "orthoglide certify --record derivations/certificates.json"
-TITLES = {
-    "prop1": ("5.3", "Proposition 1 by branch and bound: transmission factors in [mu, 1/mu] over the cube with vertices Q+, Q-"),
-    "corollary": ("5.3", "Corollary by branch and bound: transmission factors in [mu, 1/mu] over the cube with vertices Q*+, Q-"),
+CHECK = "orthoglide certify --check derivations/certificates.json"
+PREMISE = {
+    "prop1": (
+        "the vertex leaves expand from Q+ or Q- and use the hypothesis that the bounds hold there, which the vertices "
+        "of the Q-axis technique meet by construction (claim eq16-range)"
+    ),
+    "corollary": (
+        "the vertex leaves expand from Q- or Q*+ and use the hypothesis that the bounds hold within W_rho(Q+, Q-), "
+        "which holds both (Q*+ lies on the Q-axis between Q- and Q+)"
+    ),
+    "prop2": "the lemma leaves use the closed forms rho(Q-) = p(Q-) + sqrt(1 - 2 p(Q-)^2) and rho(Q+) = p(Q*+) + 1 (claim certificate-largest-cube)",
 }
 
 
+@cache
+def _record() -> dict:
+    return json.loads(SOURCE.read_text(encoding="utf-8"))
+
+
 def claims() -> Iterator[Claim]:
-    data = json.loads(SOURCE.read_text(encoding="utf-8"))
+    data = _record()
     yield _constants_claim(data["constants"])
-    for kind in ("prop1", "corollary"):
-        yield _box_claim(kind, data[kind])
     yield _singularity_claim(data["singularity"])
+
+
+def proposition_claim(kind: str, section: str, title: str, paper: str, sampled_holds: bool, sampled: str) -> Claim:
+    """The claim of Proposition 1, 2 or the Corollary: its certificate (derivations/certificates.json), then the sampling.
+
+    Confirmed, with the domain named, when the certificate covers its mu range with no undecided or refuted box
+    (and the sampling agrees); a certified counterexample makes it not reproduced; undecided boxes leave it pending.
+    """
+    c = _record()[kind]
+    lo, hi = c["mu_range"]
+    domain = f"mu in [{lo}, {hi}] ({float(Fraction(lo)):g} to {float(Fraction(hi)):.7g})"
+    tests = ", ".join(f"{k} {v}" for k, v in c["by_test"].items())
+    complete = c["holds"] and not c["undecided"] and not c["refuted"] and c["certified"] == len(c["leaves"])
+    derived = (
+        f"certified for {domain}: {c['certified']} leaves ({tests}), {len(c['undecided'])} undecided, {len(c['refuted'])} refuted"
+    )
+    evidence = (
+        f"branch and bound ({RECORD}): {c['statement']}; boxes {c['box']}; {c['symmetry']}; {c['boxes_processed']} boxes "
+        f"processed, depth {c['depth']}; every leaf is listed as exact rationals with the test that closed it and is "
+        f"re-verified without searching by {CHECK} (run by the test suite); {PREMISE[kind]}. Second line of evidence: {sampled}"
+    )
+    if c["refuted"]:
+        verdict, where = NOT_REPRODUCED, None
+        evidence += f". Counterexamples: {json.dumps(c['refuted'])[:400]}"
+    elif complete and sampled_holds:
+        verdict, where = CONFIRMED, domain
+    else:
+        verdict, where = PENDING, None
+        evidence += f". Not complete: {len(c['undecided'])} undecided boxes (neither proved nor refuted)"
+    return Claim(id=kind, section=section, title=title, paper=paper, derived=derived, method="certified", verdict=verdict, evidence=evidence, domain=where)
 
 
 def _singularity_claim(reports: list[dict]) -> Claim:
@@ -90,34 +132,5 @@ def _constants_claim(enclosures: dict[str, dict[str, str]]) -> Claim:
             f"arb ball arithmetic at 256 bits ({RECORD}): interval Newton N(X) = m - f(m)/f'(X) with f' enclosed by "
             "arb_series; 0 not in f'(X) and N(X) inside X prove the root unique in X; bounds rounded outward to 60 decimals"
             + (f"; missing: {', '.join(sorted(missing))}" if missing else "")
-        ),
-    )
-
-
-def _box_claim(kind: str, c: dict) -> Claim:
-    section, title = TITLES[kind]
-    not_certified = len(c["relaxed"]) + len(c["undecided"])
-    lo, hi = c["mu_range"]
-    eps = c["epsilon"]
-    where = (
-        f"mu in [{lo}, {hi}] minus {not_certified} boxes at the smallest size (depth {c['max_depth']}), all listed in "
-        f"derivations/certificates.json; by nearest cube vertex in t: {c['uncertified_by_nearest_vertex']}; of them "
-        f"{len(c['relaxed'])} are certified with the bounds relaxed to [(1 - {eps}) mu, 1/((1 - {eps}) mu)]"
-    )
-    return verdict_from(
-        f"{kind}-certified",
-        section,
-        title,
-        "transmission factors in [mu, 1/mu] throughout the cube, 0 < mu < 1",
-        f"{c['certified']} boxes of (mu, t) certified: M - mu^2 I and mu^-2 I - M positive definite (leading minors > 0), "
-        f"M = J^-1 J^-T; {len(c['refuted'])} refuted, {len(c['undecided'])} undecided, {len(c['relaxed'])} relaxed",
-        holds=c["holds"] and not c["refuted"],
-        holds_on=where if not c["refuted"] else None,
-        method="certified",
-        evidence=(
-            f"branch and bound ({RECORD}) over (mu, t), p = p_min(mu) + t (p_max(mu) - p_min(mu)), t in [0, 1]^3, restricted "
-            f"to t_x <= t_y <= t_z (permutation symmetry); {c['mu_cells']} initial mu cells, centred form in mu; "
-            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The bound is attained at Q+ (and Q-), so boxes touching "
-            "them cannot be decided strictly; a box is refuted when its centre or a Q vertex in it certainly violates the bounds"
         ),
     )

@@ -16,12 +16,12 @@ from pathlib import Path
 
 import sympy as sp
 
-from . import certified, critical_points, dexterity, global_indices, jacobian, kinematics, strategies, transmission
+from . import certified, critical_points, dexterity, global_indices, jacobian, kinematics, propositions, strategies, transmission
 from .claims import ids_unique
 from .codegen import header, render_module
 
 # in paper order: each has claims(), and module() if it generates code
-SECTIONS = (kinematics, jacobian, dexterity, critical_points, global_indices, strategies, transmission, certified)
+SECTIONS = (kinematics, jacobian, dexterity, critical_points, global_indices, strategies, propositions, transmission, certified)
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = ROOT / "generated"
 

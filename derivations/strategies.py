@@ -2,10 +2,11 @@
 strategies of Table 3, the numeric example, Table 4 and the prototype.
 
 Closed forms (exact, in mu) come from the Q-axis technique and `global_indices`; the
-propositions, which the paper proves by "comparing singular values", are checked numerically
-by sampling the boundary and interior of each cube and joint box with numpy functions
-lambdified from the derived expressions (independent of the runtime). The test suite checks
-the same statements by brute force over Hypothesis-drawn mu.
+propositions, which the paper proves by "comparing singular values", are proved by the
+certificates read in `certified`, and checked here, as a second line of evidence, by sampling
+the boundary and interior of each cube and joint box with numpy functions lambdified from the
+derived expressions (independent of the runtime). The test suite checks the same statements by
+brute force over Hypothesis-drawn mu.
 """
 
 from __future__ import annotations
@@ -16,9 +17,9 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
+from . import certified, jacobian, kinematics, numeric, printed
 from . import critical_points as cp
 from . import global_indices as gi
-from . import jacobian, kinematics, numeric, printed
 from .claims import Claim, check_equal, compare, rounds_to, text, verdict_from
 from .model import L, P, chi
 
@@ -230,37 +231,30 @@ def _proposition_claims() -> Iterator[Claim]:
         cl, ch, *_ = sampled_cube(float(s3["p_min"]), float(s3["p_max"]))
         okc &= jl >= m * (1 - tolerance) and jh <= (1 / m) * (1 + tolerance) and cl >= jl - tolerance and ch <= jh + tolerance
         rowsc.append(f"{m}: W_rho [{jl:.6f}, {jh:.6f}], cube [{cl:.6f}, {ch:.6f}]")
-    method = "numeric"
     sampling = f"sampled on {GRID}x{GRID} grids per face and an 11^3 interior grid, mu in {MU_GRID[0]}..{MU_GRID[-1]} ({len(MU_GRID)} values)"
-    yield verdict_from(
+    yield certified.proposition_claim(
         "prop1",
         SECTION_CUBE,
         "Proposition 1: bounds [mu, 1/mu] at Q+, Q- hold throughout the cube with those vertices (and vice versa)",
         "if mu(p) in [mu, 1/mu] at Q+, Q- then throughout W_p with vertices Q+, Q- (and vice versa)",
-        "transmission factors over the cube [p(Q-), p(Q+)]^3 of the Q-axis technique",
-        holds=ok1,
-        method=method,
-        evidence=f"{sampling}; range over each cube: " + "; ".join(rows1) + ". The converse holds since Q+, Q- are vertices of the cube",
+        ok1,
+        f"{sampling}; range over each cube: " + "; ".join(rows1) + ". The converse holds since Q+, Q- are vertices of the cube",
     )
-    yield verdict_from(
+    yield certified.proposition_claim(
         "prop2",
         SECTION_CUBE,
         "Proposition 2: the largest cube in W_rho(Q+, Q-) has vertices Q*+ and Q-, p(Q*+) = rho(Q+) - 1",
         "largest cube enclosed in W_rho has vertices Q*+ in [Q+Q-] and Q-, p(Q*+) = rho(Q+) - 1",
-        "the cube [p(Q-), rho(Q+) - 1]^3 maps inside [rho(Q-), rho(Q+)]^3 and no longer does when grown by 1e-4 at either end",
-        holds=ok2,
-        method=method,
-        evidence=f"{sampling}, joint values of the cube by (3): " + "; ".join(rows2) + ". Placements off the diagonal are checked in the tests",
+        ok2,
+        f"{sampling}, joint values of the cube by (3): " + "; ".join(rows2) + ". Placements off the diagonal are checked in the tests",
     )
-    yield verdict_from(
+    yield certified.proposition_claim(
         "corollary",
         SECTION_CUBE,
         "Corollary: bounds satisfied within W_rho(Q+, Q-) hold within the cube with vertices Q*+, Q-",
         "if [mu, 1/mu] holds in W_rho(Q+, Q-) then in W_p(Q*+, Q-), p(Q*+) = rho(Q+) - 1",
-        "strategy 3's W_rho (limits of (36)) and its largest cube",
-        holds=okc,
-        method=method,
-        evidence=f"{sampling}: " + "; ".join(rowsc),
+        okc,
+        f"{sampling}: " + "; ".join(rowsc),
     )
 
 

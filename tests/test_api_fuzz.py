@@ -41,8 +41,9 @@ VALID_CALLS = {
     workspace.volume: dict(mu_min=0.5, mu_max=None, method="set", samples=32, progress=None),
     sensitivity.prototype_design: dict(cube=200.0, mu=0.5),
     sensitivity.encoder_offset: dict(offset=1.0, joints="x", design=sensitivity.prototype_design()),
-    certify.certify_transmission: dict(kind="prop1", mu_range=(Fraction(6, 10), Fraction(65, 100)), factor=Fraction(1),
-                                       max_depth=1, cells=1, progress=None),
+    certify.certify_transmission: dict(kind="prop1", mu_range=(Fraction(6, 10), Fraction(65, 100)), max_depth=1, progress=None),
+    certify.certify_largest_cube: dict(mu_range=(Fraction(6, 10), Fraction(65, 100)), max_depth=1, progress=None),
+    certify.check_record: dict(record={}),
     certify.certify_singularity_free: dict(label="box", rho_min=Fraction(1, 2), rho_max=Fraction(11, 10), rho_sum_max=Fraction(3)),
 }
 CASES = [(f, name) for f, call in VALID_CALLS.items() for name in call]

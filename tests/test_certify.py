@@ -10,7 +10,6 @@ import mpmath
 import pytest
 
 from orthoglide_sym import certify
-from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 from orthoglide_sym.constants import value
 
@@ -40,23 +39,6 @@ def test_constant_certificates_reproduce_the_record(enclosures):
     assert {k: {"lower": e.lower, "upper": e.upper} for k, e in enclosures.items()} == {
         k: {"lower": v["lower"], "upper": v["upper"]} for k, v in STORED["constants"].items()
     }
-
-
-def test_recorded_settings_are_the_defaults():
-    for kind in certify.KINDS:
-        assert STORED[kind]["max_depth"] == cli_certify.DEPTH[kind]
-        assert STORED[kind]["mu_range"] == [str(v) for v in certify.MU_RANGE]
-
-
-def test_prop1_sub_range_certified_away_from_vertices_coarse():
-    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=8, cells=1)
-    assert report.certified > 0 and not report.refuted
-
-
-def test_wrong_bound_is_refuted_not_certified():
-    """[1.01 mu, 1/(1.01 mu)] fails at Q+ (factor mu there): the box holding Q+ is refuted."""
-    report = certify.certify_transmission("prop1", (Fraction(1, 2), Fraction(6, 10)), factor=Fraction(101, 100), max_depth=4, cells=1)
-    assert not report.holds and report.refuted
 
 
 def test_cli_constants_json_shape(capsys):

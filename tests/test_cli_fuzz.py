@@ -2,7 +2,7 @@
 line on stderr naming the argument, never a traceback; exit 0 prints no NaN; pinned outputs are deterministic.
 
 Every run happens in a fresh temporary folder (so that --out and --record write nowhere else), with the slow
-interval searches of `certify` (prop1, corollary) left out: only its argument handling is fuzzed here.
+interval searches of `certify` (prop1, corollary, prop2) left out: only its argument handling is fuzzed here.
 """
 
 import contextlib
@@ -110,8 +110,8 @@ def named(key, line):
 _real_record = cli_certify.record
 
 
-def _fast_record(what, quiet=True):
-    """certify's record without the slow interval searches of prop1 and corollary."""
+def _fast_record(what, quiet=True, mu_range=None):
+    """certify's record without the slow interval searches of the propositions."""
     return _real_record(what if what in ("constants", "singularity") else "constants", quiet)
 
 

@@ -1,310 +1,508 @@
-"""Proposition 1 and the Corollary by branch and bound over boxes of (mu, t)."""
+"""Proposition 1 and the Corollary: the transmission factors stay in [mu, 1/mu] over a cube, by branch and bound.
+
+The cube is [p_min, p_max]^3 = eps [a, b]^3, eps = 1 - mu: for Proposition 1 the vertices Q-, Q+ of the Q-axis
+technique (16); for the Corollary Q- at the lower joint limit of (36b) and Q*+ with p(Q*+) = rho(Q+) - 1.
+A point is pi = a + t (b - a), t in [0, 1]^3, and the bounds hold there iff the two generated matrices
+`lower_matrix` (Q Q^T - mu^2 W^2, the factors <= 1/mu) and `upper_matrix` (W^2 - mu^2 Q Q^T, the factors
+>= mu) are positive semidefinite (claim certificate-congruence; both divided by eps, claim
+certificate-scaling). Boxes of (mu, t) are closed, for each matrix, by one of these tests:
+
+* corner: a second-order Taylor model A(c + r u) = A0 + sum A_j u_j + N(u) of the matrix over the box;
+  lambda_min of the affine part is concave in u, so its minimum is at one of the 16 corners u = +-1, and
+  A0 + sum +-A_j - |N| I > 0 at every corner (Sylvester's criterion on the ball matrix) proves A > 0.
+* schur1, schur2: the same on the Schur complement S = K - C^T N^-1 C in the symmetric basis
+  (1,1,1)/sqrt3, (1,-1,0)/sqrt2, (1,1,-2)/sqrt6 (congruence: A >= 0 iff N > 0 and S >= 0), K the diagonal
+  direction (schur1) or the plane across it (schur2). Near the vertices one eigenvalue (Q+; Q- for mu > 1/2)
+  or two (Q- for mu < 1/2) are small, and S, free of the large block N, has a tight model.
+* vertex1, vertex2: for a box that holds a vertex v (t = 0: Q-, t = 1: Q+ or Q*+), where the bound is attained
+  and no strict test can succeed: S(mu, t) = S(mu, v) + sum_i (t_i - v_i) G_i with G_i in the range of
+  dS/dt_i over the box (Taylor models of the derivatives); S(mu, v) >= 0 is the proposition's hypothesis
+  (the bounds hold at the vertices: for Proposition 1 by construction, claim eq16-range), and G_i >= 0
+  (Q-) or <= 0 (Q+) for every i proves S >= 0 on the box.
+
+The cube, M and the bounds are invariant under permutations of the axes (claim certificate-symmetry), so
+the boxes cover t_x <= t_y <= t_z. The mu range is cut at dyadic points (geometric towards 0 and 1), at
+mu = 1/2 where chi2 changes branch (Proposition 1), and around mu* (Corollary): there the lower joint limit
+max(Q- bound, R- bound) of (36b) is taken as the Q- or R- bound where their difference has a certified
+sign, and as the hull of both on the thin cell that encloses mu*.
+"""
 
 from __future__ import annotations
 
-import time
-from collections.abc import Callable
-from dataclasses import dataclass, field
+import importlib
+import math
+from collections.abc import Callable, Sequence
 from fractions import Fraction
+from itertools import product
+from types import ModuleType
 from typing import Any
+
+import numpy as np
 
 from ..errors import InputError
 from ..validate import callback, exact, integer, one_of
-from .balls import ball, constant_term, load_flint, square
-from .constants import enclose_constants
-from .formulas import q_minus_bound, q_plus_bound, r_minus_bound
+from .balls import ball, bounds, load_flint
+from .leaves import Box, CertificateError, Search, box_from_json, box_json, branch_and_bound, show, uncovered
+from .taylor import Gradient, TaylorModel, box_models, pairs
 
-BOX_PREC = 53  # bits for the boxes: rigour does not depend on it, only tightness
 KINDS = ("prop1", "corollary")
-MU_RANGE = (Fraction(3, 10), Fraction(19, 20))
-MU_CELLS = 13  # initial cells of the mu range (cut at mu = 1/2 where chi2 changes branch)
-MAX_DEPTH = 12  # bisections below a cell: the smallest box allowed
-MAX_DEPTH_LIMIT, MAX_CELLS = 24, 1000  # accepted max_depth and cells (the work grows like 2^depth per cell)
-EPSILON = Fraction(1, 20)  # relaxation (1 - eps) tried on the undecided boxes at the smallest size
+SIDES = ("lower", "upper")
+DOMAIN = (Fraction(1, 1000), Fraction(999999, 1000000))
+"""The certified range of mu (both propositions): the stated domain of the recorded certificates."""
+MAX_DEPTH = 40  # bisections below a cell before a box is left undecided
+MAX_DEPTH_LIMIT = 200
+PREC = 53  # bits: the enclosures are rigorous at any precision, only their tightness depends on it
+HALF = Fraction(1, 2)
+STATEMENT = {
+    "prop1": "the transmission factors lie in [mu, 1/mu] throughout the cube with vertices Q+, Q- of the Q-axis technique",
+    "corollary": "the transmission factors lie in [mu, 1/mu] throughout the cube with vertices Q*+, Q-, p(Q*+) = rho(Q+) - 1",
+}
+TESTS = {
+    "corner": "second-order Taylor model of the matrix; affine part minus |rest| I positive definite at the 16 corners",
+    "schur1": "the same on the Schur complement of the plane block, for the diagonal direction (1,1,1)",
+    "schur2": "the same on the Schur complement of the diagonal entry, for the plane across (1,1,1)",
+    "vertex1": "expansion from the vertex the box holds: dS/dt of the diagonal-direction Schur complement has the sign that makes S grow",
+    "vertex2": "expansion from the vertex the box holds: dS/dt of the plane Schur complement, 2x2, semidefinite with the sign that makes S grow",
+}
+SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover t_x <= t_y <= t_z"
 
 
-def _p_of_chi(c: Any) -> Any:
-    """Q-axis coordinate of the point with parameter chi, p = -chi/sqrt(1 + 2chi^2) (Section 3.2)."""
-    return -c / (1 + 2 * square(c)).sqrt()
+def _generated() -> ModuleType:
+    load_flint()
+    return importlib.import_module("orthoglide_sym.generated.propositions")
 
 
-def cube(kind: str, m: Any, branch: str) -> tuple[Any, Any]:
-    """(p_min, p_max) of the cube for the symmetric bounds [mu, 1/mu], mu in the ball m.
-
-    prop1: vertices Q+, Q- of the Q-axis technique, chi1 = (mu - 1)/2, chi2 = min(1 - mu, (1/mu - 1)/2)
-    (`branch` "upper" for mu >= 1/2, else "lower"). corollary: vertices Q*+, Q- of strategy 3, p_max =
-    rho(Q+) - 1 (eq. 36a), p_min = the Q coordinate at rho_min = max(Q- bound, R- bound) of (36b)
-    (`branch` "Q-" for mu >= mu*, "R-" below, "max" on the sliver enclosing mu*).
-    """
-    if kind == "prop1":
-        chi2 = (1 / m - 1) / 2 if branch == "upper" else 1 - m
-        return _p_of_chi(chi2), _p_of_chi((m - 1) / 2)
-    rho_min = {"Q-": q_minus_bound, "R-": r_minus_bound}[branch](m) if branch != "max" else q_minus_bound(m).max(r_minus_bound(m))
-    return (rho_min - (3 - 2 * square(rho_min)).sqrt()) / 3, q_plus_bound(m) - 1
+# --------------------------------------------------------------------------- the mu cells and branches
 
 
-def gram(p: tuple[Any, Any, Any]) -> list[list[Any]] | None:
-    """M = J^-1 J^-T at p (L = 1, joints rho_i = p_i + w_i, w_i = sqrt(1 - p_j^2 - p_k^2)), or None on a serial singularity.
-
-    Rows of J^-1 are (p - rho_i e_i)/(p_i - rho_i) (eq. 1): 1 on the diagonal, -p_j/w_i off it, so
-    M_ii = 1/w_i^2 and M_ij = -p_i/w_j - p_j/w_i + p_k^2/(w_i w_j).
-    """
-    sq = [square(v) for v in p]
-    w2 = [1 - sq[1] - sq[2], 1 - sq[0] - sq[2], 1 - sq[0] - sq[1]]
-    if not all(constant_term(v) > 0 for v in w2):
-        return None
-    w = [v.sqrt() for v in w2]
-    m = [[None] * 3 for _ in range(3)]
-    for i in range(3):
-        m[i][i] = 1 / w2[i]
-        for j in range(i + 1, 3):
-            k = 3 - i - j
-            m[i][j] = m[j][i] = -p[i] / w[j] - p[j] / w[i] + sq[k] / (w[i] * w[j])
-    return m
-
-
-def _minors(b: list[list[Any]]) -> tuple[Any, Any, Any]:
-    """Leading principal minors of the symmetric 3x3 b."""
-    d2 = b[0][0] * b[1][1] - b[0][1] * b[0][1]
-    d3 = (
-        b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[1][2])
-        - b[0][1] * (b[0][1] * b[2][2] - b[1][2] * b[0][2])
-        + b[0][2] * (b[0][1] * b[1][2] - b[1][1] * b[0][2])
-    )
-    return b[0][0], d2, d3
-
-
-def _shifted(m: list[list[Any]], c: Any, sign: int) -> list[list[Any]]:
-    """sign (M - c I)."""
-    return [[sign * (m[i][j] - (c if i == j else 0)) for j in range(3)] for i in range(3)]
-
-
-def within(m: list[list[Any]], low: Any, high: Any) -> str:
-    """'yes' if all singular values of J^-1 lie in (low, high) for every matrix of the ball matrix M (Sylvester on
-    M - low^2 I and high^2 I - M), 'no' if some leading minor is certainly negative (not for a box: only for a point), else '?'."""
-    lo_minors = _minors(_shifted(m, low * low, 1))
-    hi_minors = _minors(_shifted(m, high * high, -1))
-    if all(d > 0 for d in lo_minors + hi_minors):
-        return "yes"
-    if any(d < 0 for d in lo_minors + hi_minors):
-        return "no"
-    return "?"
-
-
-@dataclass
-class BoxReport:
-    """Outcome of a branch and bound over (mu, t) boxes."""
-
-    kind: str
-    mu_range: tuple[Fraction, Fraction]
-    factor: Fraction  # the bounds checked are [factor mu, 1/(factor mu)]: 1 for the statement itself
-    max_depth: int
-    certified: int = 0
-    relaxed: list[list[str]] = field(default_factory=list)  # boxes certified only with the bounds relaxed by (1 - eps)
-    undecided: list[list[str]] = field(default_factory=list)
-    refuted: list[list[str]] = field(default_factory=list)  # boxes whose centre violates the bounds
-    processed: int = 0
-    deepest: int = 0
-    seconds: float = 0.0
-    near: dict[str, int] = field(default_factory=dict)  # boxes not certified at the smallest size, by the nearest cube vertex in t
-
-    @property
-    def holds(self) -> bool:
-        return not (self.relaxed or self.undecided or self.refuted)
-
-    def summary(self) -> str:
-        lo, hi = self.mu_range
-        return (
-            f"{self.kind}: mu in [{lo}, {hi}], bounds [{self.factor} mu, 1/({self.factor} mu)]: {self.processed} boxes processed, "
-            f"depth {self.deepest} (max {self.max_depth}), {self.certified} certified, {len(self.relaxed)} certified only with eps = {EPSILON}, "
-            f"{len(self.undecided)} undecided, {len(self.refuted)} refuted; not certified by nearest vertex (t) "
-            f"{self.near}; {self.seconds:.1f} s"
-        )
-
-    def as_dict(self) -> dict[str, Any]:
-        """Deterministic content (no timing)."""
-        return {
-            "kind": self.kind,
-            "mu_range": [str(v) for v in self.mu_range],
-            "factor": str(self.factor),
-            "epsilon": str(EPSILON),
-            "max_depth": self.max_depth,
-            "mu_cells": MU_CELLS,
-            "boxes_processed": self.processed,
-            "depth": self.deepest,
-            "certified": self.certified,
-            "relaxed": self.relaxed,
-            "undecided": self.undecided,
-            "refuted": self.refuted,
-            "uncertified_by_nearest_vertex": self.near,
-            "holds": self.holds,
-        }
-
-
-Box = tuple[Fraction, Fraction, tuple[Fraction, ...], tuple[Fraction, ...]]
-
-
-def _describe(box: Box) -> list[str]:
-    mlo, mhi, tlo, thi = box
-    return [f"mu [{float(mlo):.6g}, {float(mhi):.6g}]"] + [f"t [{float(a):.4g}, {float(b):.4g}]" for a, b in zip(tlo, thi)]
-
-
-def _minors_at(kind: str, m: Any, t: tuple[Any, Any, Any], factor: Any, branch: str) -> tuple[Any, ...] | None:
-    """Leading minors of M - (factor mu)^2 I and (factor mu)^-2 I - M at mu = m (a ball or a series in mu), p of t."""
-    p_min, p_max = cube(kind, m, branch)
-    g = gram(tuple(p_min + v * (p_max - p_min) for v in t))
-    if g is None:
-        return None
-    low = m * factor
-    return _minors(_shifted(g, low * low, 1)) + _minors(_shifted(g, 1 / (low * low), -1))
-
-
-def _evaluate(kind: str, box: Box, factor: Fraction, branch: str) -> str:
-    """'yes' if every minor is certainly positive over the box.
-
-    Centred form in mu: d(mu, t) in d(mu_c, T) + d'(Mu, T) [-h, h] (d' by series), which keeps the
-    correlation between the cube's mu and the bound's mu that plain interval evaluation loses; the
-    plain enclosure d(Mu, T) is intersected with it.
-    """
+def _sign_on(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: int = 8) -> int:
+    """+1 or -1 if f has that sign throughout [lo, hi] (certified), 0 if not shown: on each piece of a bisection
+    (at most `depth` deep) by its range, or by a certified monotonic f and the sign at the end nearer its zero, at 256 bits."""
     flint = load_flint()
-    mlo, mhi, tlo, thi = box
-    f = flint.arb(flint.fmpq(factor.numerator, factor.denominator))
-    t = tuple(ball(a, b) for a, b in zip(tlo, thi))
-    mu = ball(mlo, mhi)
-    plain = _minors_at(kind, mu, t, f, branch)
-    if plain is None:
-        return "?"
-    if all(d > 0 for d in plain):
-        return "yes"
-    if branch == "max":
-        return "?"
-    centre = (mlo + mhi) / 2
-    at_centre = _minors_at(kind, ball(centre, centre), t, f, branch)
+    old = flint.ctx.prec
+    flint.ctx.prec = 256
     try:
-        slopes = _minors_at(kind, flint.arb_series([mu, 1], prec=2), t, f, branch)
-    except ValueError:  # flint: a series denominator whose enclosure holds 0 (wide boxes, found at small mu)
-        return "?"
-    if at_centre is None or slopes is None:
-        return "?"
-    h = ball(-(mhi - mlo) / 2, (mhi - mlo) / 2)
-    return "yes" if all(c + s.coeffs()[1] * h > 0 for c, s in zip(at_centre, slopes)) else "?"
+        return _sign_by_pieces(f, lo, hi, depth)
+    except ValueError:
+        return 0
+    finally:
+        flint.ctx.prec = old
 
 
-def _refuted(kind: str, box: Box, factor: Fraction, branch: str) -> bool:
-    """Does the centre of the box (or a vertex Q+, Q- it touches), at the box's middle mu, certainly violate the bounds?"""
+def _sign_by_pieces(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: int) -> int:
     flint = load_flint()
-    mlo, mhi, tlo, thi = box
-    mid = (mlo + mhi) / 2
-    f = flint.arb(flint.fmpq(factor.numerator, factor.denominator))
-    points = [tuple((a + b) / 2 for a, b in zip(tlo, thi))] + [c for c in ((0, 0, 0), (1, 1, 1)) if all(a <= v <= b for v, a, b in zip(c, tlo, thi))]
-    for t in points:
-        minors = _minors_at(kind, ball(mid, mid), tuple(ball(Fraction(v), Fraction(v)) for v in t), f, branch)
-        if minors is not None and any(d < 0 for d in minors):
-            return True
-    return False
+    x = ball(lo, hi)
+    value = f(x)
+    if value > 0:
+        return 1
+    if value < 0:
+        return -1
+    slope = f(flint.arb_series([x, 1], prec=2)).coeffs()[1]
+    if slope > 0 or slope < 0:
+        first, last = f(ball(lo, lo)), f(ball(hi, hi))
+        rising = bool(slope > 0)
+        if (first if rising else last) > 0:
+            return 1
+        if (last if rising else first) < 0:
+            return -1
+    if depth == 0:
+        return 0
+    mid = (lo + hi) / 2
+    left = _sign_by_pieces(f, lo, mid, depth - 1)
+    return left if left != 0 and _sign_by_pieces(f, mid, hi, depth - 1) == left else 0
 
 
-def _nearest_vertex(box: Box) -> str:
-    """The cube vertex nearest the box centre, as t = (0/1, 0/1, 0/1): "111" is Q+, "000" is Q-."""
-    _, _, tlo, thi = box
-    return "".join("1" if a + b > 1 else "0" for a, b in zip(tlo, thi))
+def branch(kind: str, mu: tuple[Fraction, Fraction]) -> str | None:
+    """The formula of the cube's ends on the mu interval, or None where none is valid (Proposition 1 across 1/2).
+
+    prop1: below_half (chi2 = 1 - mu) or above_half (chi2 = (1/mu - 1)/2). corollary: q_bound or r_bound where
+    Q- bound - R- bound has a certified sign, else sliver (the hull of both lower ends).
+    """
+    lo, hi = mu
+    if kind == "prop1":
+        return "below_half" if hi <= HALF else "above_half" if lo >= HALF else None
+    sign = _sign_on(_generated().lower_limit_difference, lo, hi)
+    return "q_bound" if sign > 0 else "r_bound" if sign < 0 else "sliver"
 
 
-def _split(box: Box) -> tuple[Box, Box]:
-    """Bisect the widest side (mu counted four times its width: p moves fast with mu)."""
-    mlo, mhi, tlo, thi = box
-    widths = [4 * (mhi - mlo)] + [b - a for a, b in zip(tlo, thi)]
-    k = max(range(4), key=lambda i: widths[i])
-    if k == 0:
-        mid = (mlo + mhi) / 2
-        return (mlo, mid, tlo, thi), (mid, mhi, tlo, thi)
-    i = k - 1
-    mid = (tlo[i] + thi[i]) / 2
-    return (mlo, mhi, tlo, thi[:i] + (mid,) + thi[i + 1 :]), (mlo, mhi, tlo[:i] + (mid,) + tlo[i + 1 :], thi)
+STAR_BITS = 60  # the thin cell around mu*: its certified enclosure widened to multiples of 2^-60
+STAR_BRACKET = (Fraction(1, 2), Fraction(9, 16))  # dyadic cuts around mu*: the long end points of its cell stay in between
+
+
+def cells(kind: str, mu_range: tuple[Fraction, Fraction]) -> list[tuple[Fraction, Fraction]]:
+    """The mu range cut where the cube's formula changes: at 1/2 (Proposition 1), around mu* (Corollary)."""
+    lo, hi = mu_range
+    cuts = {lo, hi}
+    if kind == "prop1":
+        cuts.add(HALF)
+    else:
+        from .constants import enclose_constants
+
+        star = enclose_constants()["mu_star"]
+        scale = 2**STAR_BITS
+        low, high = Fraction(star.lower), Fraction(star.upper)
+        cuts |= {Fraction(math.floor(low * scale), scale), Fraction(math.ceil(high * scale), scale), *STAR_BRACKET}
+    ordered = sorted(c for c in cuts if lo <= c <= hi)
+    return list(zip(ordered, ordered[1:]))
+
+
+# --------------------------------------------------------------------------- the matrices on a box
+
+
+def _cube_ends(kind: str, name: str, mu: Any, mu_interval: tuple[Fraction, Fraction]) -> tuple[Any, Any]:
+    gen = _generated()
+    if name == "sliver":  # the thin cell around mu*: the lower end is the hull of its two formulas, a constant ball
+        x = ball(*mu_interval)
+        a = gen.corollary_cube_q_bound(x)[0].union(gen.corollary_cube_r_bound(x)[0])
+        return a, gen.corollary_cube_q_bound(mu)[1]
+    ends: tuple[Any, Any] = getattr(gen, f"{kind}_cube_{name}")(mu)
+    return ends
+
+
+def _matrix(kind: str, name: str, side: str, box: Box, inputs: Sequence[Any]) -> list[Any]:
+    """The entries (row by row) of the side's matrix for the inputs (mu, tx, ty, tz): balls, models or gradients."""
+    a, b = _cube_ends(kind, name, inputs[0], box[0])
+    rows = getattr(_generated(), f"{side}_matrix")(inputs[0], a, b, *inputs[1:])
+    return [e for row in rows for e in row]
+
+
+def _models(box: Box) -> list[TaylorModel]:
+    return box_models([ball(c, c) for c in (Fraction(lo + hi) / 2 for lo, hi in box)], [ball(r, r) for r in (Fraction(hi - lo) / 2 for lo, hi in box)])
+
+
+def _basis() -> list[list[Any]]:
+    """Rows: the symmetric orthonormal basis (1,1,1)/sqrt3, (1,-1,0)/sqrt2, (1,1,-2)/sqrt6, as balls."""
+    flint = load_flint()
+    r3, r2, r6 = 1 / flint.arb(3).sqrt(), 1 / flint.arb(2).sqrt(), 1 / flint.arb(6).sqrt()
+    return [[r3, r3, r3], [r2, -r2, flint.arb(0)], [r6, r6, -2 * r6]]
+
+
+def _congruent(entries: Sequence[Any]) -> list[list[Any]]:
+    """V A V^T for the symmetric basis V."""
+    v = _basis()
+    a = [entries[0:3], entries[3:6], entries[6:9]]
+    av = [[a[k][0] * v[j][0] + a[k][1] * v[j][1] + a[k][2] * v[j][2] for j in range(3)] for k in range(3)]
+    return [[v[i][0] * av[0][j] + v[i][1] * av[1][j] + v[i][2] * av[2][j] for j in range(3)] for i in range(3)]
+
+
+def _schur(entries: Sequence[Any], k: int) -> tuple[list[Any], list[Any]]:
+    """(S row by row, quantities whose positivity makes N > 0) for the critical block of dimension k (1: the
+    diagonal direction, 2: the plane across it) in the symmetric basis."""
+    b = _congruent(entries)
+    if k == 1:
+        n11, n12, n22 = b[1][1], b[1][2], b[2][2]
+        det = n11 * n22 - n12 * n12
+        c1, c2 = b[0][1], b[0][2]
+        return [b[0][0] - (c1 * c1 * n22 - 2 * c1 * c2 * n12 + c2 * c2 * n11) / det], [n11, det]
+    n = b[0][0]
+    return [b[i][j] - b[0][i] * b[0][j] / n for i in (1, 2) for j in (1, 2)], [n]
+
+
+# --------------------------------------------------------------------------- the tests
+
+
+def _positive_definite(m: list[list[Any]]) -> bool:
+    """Sylvester's criterion on a symmetric ball matrix of size 1 to 3: every matrix of the ball is positive definite."""
+    if not m[0][0] > 0:
+        return False
+    if len(m) == 1:
+        return True
+    d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0]
+    if not d2 > 0:
+        return False
+    if len(m) == 2:
+        return True
+    d3 = (
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    )
+    return bool(d3 > 0)
+
+
+def _semidefinite(g: Sequence[Any]) -> bool:
+    """Every matrix of the 1x1 or 2x2 symmetric ball matrix g (row by row) positive semidefinite."""
+    if len(g) == 1:
+        return bool(g[0] >= 0)
+    a, b, d = g[0], g[1], g[3]
+    lo_a, lo_d, hi_b = a.lower(), d.lower(), abs(b).upper()
+    if lo_a >= 0 and lo_d >= 0 and lo_a * lo_d - hi_b * hi_b >= 0:
+        return True
+    flint = load_flint()
+    ma, mb, md = (flint.arb(x.mid()) for x in (a, b, d))
+    smallest = (ma + md - ((ma - md) ** 2 + 4 * mb * mb).sqrt()) / 2  # of the midpoint matrix
+    spread = (flint.arb(a.rad()) ** 2 + flint.arb(d.rad()) ** 2 + 2 * flint.arb(b.rad()) ** 2).sqrt()  # Frobenius norm of the radii
+    return bool(smallest - spread >= 0)
+
+
+def _norm_bound(sizes: Sequence[Any], k: int) -> Any:
+    """An upper bound of the spectral norm of a symmetric matrix whose entries are bounded by `sizes`: the smaller of
+    the Frobenius norm and the largest row sum."""
+    flint = load_flint()
+    frobenius = sum((s * s for s in sizes), flint.arb(0)).sqrt()
+    row = max((sum(sizes[i * k : (i + 1) * k], flint.arb(0)) for i in range(k)), key=lambda x: x.upper())
+    return frobenius if frobenius.upper() < row.upper() else row
+
+
+def _corner(models: Sequence[TaylorModel], k: int) -> bool | None:
+    """True if the k x k matrix of models is positive definite on the box; False if its affine part is not even at some
+    corner (the box is too wide in the linear terms); None if only the rest spoils it (too wide in the quadratic ones)."""
+    rest = _norm_bound([m.nonlinear_size() for m in models], k)
+    linear_fails = False
+    for signs in product((-1, 1), repeat=models[0].n):
+        corner = [m.at_corner(signs) for m in models]
+        if not _positive_definite([[corner[i * k + j] - (rest if i == j else 0) for j in range(k)] for i in range(k)]):
+            linear_fails = linear_fails or not _positive_definite([[corner[i * k + j] for j in range(k)] for i in range(k)])
+            return False if linear_fails else None
+    return True
+
+
+def _weights(models: Sequence[TaylorModel], linear: bool) -> list[float]:
+    """How much each variable spoils the test: its linear coefficients, or its share of the quadratic ones."""
+    n = models[0].n
+    out = [0.0] * n
+    for m in models:
+        for j in range(n):
+            if linear:
+                w = float(abs(m.c1[j]).upper())
+            else:
+                w = sum(float(abs(c).upper()) * (1.0 if p == q else 0.5) for (p, q), c in zip(pairs(n), m.c2) if j in (p, q))
+            out[j] = max(out[j], w)
+    top = max(out) or 1.0
+    return [w / top for w in out]
+
+
+def vertex_of(box: Box) -> int | None:
+    """0 if the box holds t = (0, 0, 0) (Q-), 1 if t = (1, 1, 1) (Q+, or Q*+), else None."""
+    t = box[1:]
+    if all(lo == 0 for lo, _ in t):
+        return 0
+    if all(hi == 1 for _, hi in t):
+        return 1
+    return None
+
+
+def _vertex(kind: str, name: str, side: str, box: Box, k: int) -> bool:
+    """The expansion from the vertex the box holds, for the critical block of dimension k."""
+    v = vertex_of(box)
+    if v is None:
+        return False
+    models = _models(box)
+    inputs = [Gradient.seed(models[0], None, 3)] + [Gradient.seed(models[i], i - 1, 3) for i in (1, 2, 3)]
+    s, positive = _schur(_matrix(kind, name, side, box, inputs), k)
+    if not all(x.value.range() > 0 for x in positive):
+        return False
+    sign = 1 if v == 0 else -1
+    for i in range(3):
+        g = [sign * (e.partials[i].range() if isinstance(e.partials[i], TaylorModel) else load_flint().arb(e.partials[i])) for e in s]
+        if not _semidefinite(g):
+            return False
+    return True
+
+
+def _strict(kind: str, name: str, side: str, box: Box, test: str) -> bool | None:
+    """The corner test on the matrix (test 'corner') or on a Schur complement ('schur1', 'schur2')."""
+    entries = _matrix(kind, name, side, box, _models(box))
+    if test == "corner":
+        return _corner(entries, 3)
+    k = int(test[-1])
+    s, positive = _schur(entries, k)
+    if not all(x.range() > 0 for x in positive):
+        return False
+    return _corner(s, k)
+
+
+def run_test(kind: str, name: str, side: str, box: Box, test: str) -> bool:
+    """Does the named test prove the side's matrix positive semidefinite on the box? (Errors of the arithmetic,
+    a model leaving the domain of sqrt or 1/x, count as failure.)"""
+    try:
+        if test.startswith("vertex"):
+            return _vertex(kind, name, side, box, int(test[-1]))
+        return _strict(kind, name, side, box, test) is True
+    except (ValueError, ZeroDivisionError):
+        return False
+
+
+def _critical_block(kind: str, name: str, side: str, box: Box, at_vertex: int | None) -> int:
+    """1 if the diagonal direction carries the smallest eigenvalue at the box centre (or at its vertex), else 2."""
+    flint = load_flint()
+    centre = [Fraction(lo + hi) / 2 for lo, hi in box]
+    if at_vertex is not None:
+        centre[1:] = [Fraction(at_vertex)] * 3
+    b = _congruent(_matrix(kind, name, side, box, [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in centre]))
+    return 1 if float(b[0][0].mid()) < float((b[1][1] + b[2][2]).mid()) / 2 else 2
+
+
+def _close_side(kind: str, name: str, side: str, box: Box) -> tuple[str | None, list[float]]:
+    """The first test that closes the side on the box, or None and the weights of the variables for the split."""
+    try:
+        models = _matrix(kind, name, side, box, _models(box))
+        outcome = _corner(models, 3)
+        if outcome:
+            return "corner", []
+        weights = _weights(models, outcome is False)
+    except (ValueError, ZeroDivisionError):
+        weights = [4.0 * float(box[0][1] - box[0][0])] + [float(hi - lo) for lo, hi in box[1:]]
+        return None, weights
+    v = vertex_of(box)
+    k = _critical_block(kind, name, side, box, v)
+    test = f"vertex{k}" if v is not None else f"schur{k}"
+    if run_test(kind, name, side, box, test):
+        return test, []
+    return None, weights
 
 
 def _fundamental(box: Box) -> bool:
-    """Does the box meet t_x <= t_y <= t_z (the permutation-symmetric cube's fundamental domain)?"""
-    _, _, tlo, thi = box
-    return tlo[0] <= thi[1] and tlo[1] <= thi[2]
+    """Does the box meet the interior of t_x <= t_y <= t_z?"""
+    (x0, x1), (y0, y1), (z0, z1) = box[1:]
+    return x0 < y1 and y0 < z1 and x0 < z1
 
 
-def _cells(kind: str, mu_range: tuple[Fraction, Fraction], cells: int) -> list[tuple[Fraction, Fraction, str]]:
-    """Cells (a, b, branch) of the mu range: equal parts, cut where the cube's formula changes branch
-    (mu = 1/2 for prop1; the certified enclosure of mu* for the corollary, whose sliver uses the plain max)."""
-    lo, hi = mu_range
-    cuts = {lo + (hi - lo) * k / cells for k in range(cells + 1)}
-    if kind == "prop1":
-        cuts |= {Fraction(1, 2)} & {c for c in [Fraction(1, 2)] if lo < c < hi}
-        return [(a, b, "upper" if a >= Fraction(1, 2) else "lower") for a, b in _pairs(sorted(cuts))]
-    star = enclose_constants()["mu_star"]
-    s_lo, s_hi = Fraction(star.lower), Fraction(star.upper)
-    cuts |= {c for c in (s_lo, s_hi) if lo < c < hi}
-    return [(a, b, "Q-" if a >= s_hi else "R-" if b <= s_lo else "max") for a, b in _pairs(sorted(cuts))]
+def _refute(kind: str, box: Box) -> dict[str, Any] | None:
+    """A counterexample at the box centre: a vector x with x^T A x < 0 certified for one side's matrix A, or None."""
+    flint = load_flint()
+    name = branch(kind, box[0])
+    if name is None:
+        return None
+    centre = [Fraction(lo + hi) / 2 for lo, hi in box]
+    point = [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in centre]
+    for side in SIDES:
+        try:
+            entries = _matrix(kind, name, side, ((centre[0], centre[0]),) + box[1:], point)
+        except (ValueError, ZeroDivisionError):
+            continue
+        mid = np.array([[float(entries[3 * i + j].mid()) for j in range(3)] for i in range(3)])
+        values, vectors = np.linalg.eigh(mid)
+        if values[0] >= 0:
+            continue
+        x = [Fraction(float(c)).limit_denominator(2**20) for c in vectors[:, 0]]
+        xa = [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in x]
+        quadratic = sum((xa[i] * entries[3 * i + j] * xa[j] for i in range(3) for j in range(3)), flint.arb(0))
+        if quadratic < 0:
+            return {
+                "point": [str(c) for c in centre],
+                "side": side,
+                "violates": "some transmission factor exceeds 1/mu" if side == "lower" else "some transmission factor is below mu",
+                "vector": [str(c) for c in x],
+                "x^T A x": [str(v) for v in bounds(quadratic)],
+            }
+    return None
 
 
-def _pairs(cuts: list[Fraction]) -> list[tuple[Fraction, Fraction]]:
-    return list(zip(cuts, cuts[1:]))
+# --------------------------------------------------------------------------- search and check
 
 
-def certify_transmission(
-    kind: str,
-    mu_range: tuple[Fraction, Fraction] = MU_RANGE,
-    *,
-    factor: Fraction = Fraction(1),
-    max_depth: int = MAX_DEPTH,
-    cells: int = MU_CELLS,
-    progress: Callable[[float, float, str], None] | None = None,
-) -> BoxReport:
-    """Branch and bound: transmission factors within [factor mu, 1/(factor mu)] over the cube of `kind` for mu in mu_range.
+def _close(kind: str, box: Box) -> tuple[str | None, list[float]]:
+    name = branch(kind, box[0])
+    if name is None:
+        raise AssertionError("a cell across mu = 1/2")
+    names, weights = [], [0.0] * 4
+    for side in SIDES:
+        test, w = _close_side(kind, name, side, box)
+        if test is None:
+            weights = [x + y for x, y in zip(weights, w)]
+        names.append(test)
+    if None in names:
+        return None, weights
+    return "/".join(n for n in names if n is not None), weights
 
-    Boxes undecided at `max_depth` are tried with the bounds relaxed by (1 - EPSILON); those that
-    still fail, and boxes whose centre violates the bounds (refuted), are listed.
-    """
-    one_of("kind", kind, KINDS)
+
+def _range(mu_range: Any) -> tuple[Fraction, Fraction]:
     if not isinstance(mu_range, (tuple, list)) or len(mu_range) != 2:
         raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {mu_range!r}")
     lo, hi = exact("mu_range[0]", mu_range[0]), exact("mu_range[1]", mu_range[1])
     if not 0 < lo < hi < 1:
         raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{lo}, {hi}]")
-    mu_range = (lo, hi)
-    factor = exact("factor", factor)
-    if not 0 < factor * hi < 1:
-        raise InputError(f"factor must be positive with factor * mu_max < 1, got {factor}")
+    return lo, hi
+
+
+def certify_transmission(
+    kind: str,
+    mu_range: tuple[Fraction, Fraction] = DOMAIN,
+    *,
+    max_depth: int = MAX_DEPTH,
+    progress: Callable[[float, float, str], None] | None = None,
+) -> Search:
+    """Branch and bound: Proposition 1 (kind 'prop1') or the Corollary ('corollary') for mu in mu_range."""
+    one_of("kind", kind, KINDS)
+    lo, hi = _range(mu_range)
     max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
-    cells = integer("cells", cells, 1, MAX_CELLS)
     progress = callback("progress", progress)
     flint = load_flint()
     old = flint.ctx.prec
-    flint.ctx.prec = BOX_PREC
-    report = BoxReport(kind, mu_range, factor, max_depth)
-    start = time.perf_counter()
+    flint.ctx.prec = PREC
     try:
-        parts = _cells(kind, mu_range, cells)
-        total = hi - lo
-        done = Fraction(0)
-        for a, b, branch in parts:
-            stack: list[tuple[Box, int]] = [((a, b, (Fraction(0),) * 3, (Fraction(1),) * 3), 0)]
-            while stack:
-                box, depth = stack.pop()
-                report.processed += 1
-                report.deepest = max(report.deepest, depth)
-                outcome = _evaluate(kind, box, factor, branch)
-                if outcome == "yes":
-                    report.certified += 1
-                elif _refuted(kind, box, factor, branch):
-                    report.refuted.append(_describe(box))
-                elif depth >= max_depth:
-                    vertex = _nearest_vertex(box)
-                    report.near[vertex] = report.near.get(vertex, 0) + 1
-                    relaxed = _evaluate(kind, box, factor * (1 - EPSILON), branch) == "yes"
-                    (report.relaxed if relaxed else report.undecided).append(_describe(box))
-                else:
-                    stack.extend((half, depth + 1) for half in _split(box) if _fundamental(half))
-            done += b - a
-            if progress is not None:
-                progress(float(done), float(total), f"{report.processed} boxes")
+        unit = (Fraction(0), Fraction(1))
+        roots = [((a, b), unit, unit, unit) for a, b in cells(kind, (lo, hi))]
+        return branch_and_bound(roots, lambda box: _close(kind, box), _fundamental, max_depth, lambda box: _refute(kind, box), progress)
     finally:
         flint.ctx.prec = old
-    report.seconds = time.perf_counter() - start
-    return report
+
+
+def record(kind: str, mu_range: tuple[Fraction, Fraction], max_depth: int, search: Search) -> dict[str, Any]:
+    """The deterministic certificate (no timings): statement, domain, tests, counts and the leaves."""
+    return {
+        "statement": STATEMENT[kind],
+        "mu_range": [str(v) for v in mu_range],
+        "box": "mu, then t in [0, 1]^3: the point (1 - mu)(a + t (b - a)) of the cube (1 - mu)[a, b]^3",
+        "symmetry": SYMMETRY,
+        "tests": {"lower/upper": "the test that proved Q Q^T - mu^2 W^2 >= 0 (factors <= 1/mu) / W^2 - mu^2 Q Q^T >= 0 (factors >= mu)", **TESTS},
+        "max_depth": max_depth,
+        "boxes_processed": search.processed,
+        "depth": search.deepest,
+        "certified": len(search.leaves),
+        "by_test": search.tally(),
+        "undecided": [box_json(b) for b in search.undecided],
+        "refuted": search.refuted,
+        "holds": not search.undecided and not search.refuted,
+        "leaves": [box_json(b) for b, _ in search.leaves],
+        "closed_by": [t for _, t in search.leaves],
+    }
+
+
+def check_leaf(kind: str, box: Box, tests: str) -> str | None:
+    """None if the named tests prove the leaf, else what fails."""
+    name = branch(kind, box[0])
+    if name is None:
+        return "its mu interval crosses 1/2, where the cube's formula changes"
+    if any(lo < 0 or hi > 1 for lo, hi in box[1:]):
+        return "its t box leaves [0, 1]^3"
+    parts = tests.split("/")
+    if len(parts) != 2 or any(p not in TESTS for p in parts):
+        raise CertificateError(f"unknown tests {tests!r} (expected lower/upper, each one of {', '.join(TESTS)})")
+    for side, test in zip(SIDES, parts):
+        if not run_test(kind, name, side, box, test):
+            return f"test {test} fails for the {side} matrix"
+    return None
+
+
+def check(kind: str, section: dict[str, Any]) -> str | None:
+    """Re-verify a recorded certificate without searching: None if every leaf holds and they cover the stated domain
+    (t_x <= t_y <= t_z), else a one-line description of the first failing or missing leaf."""
+    try:
+        lo, hi = (Fraction(v) for v in section["mu_range"])
+        leaves, tests = section["leaves"], section["closed_by"]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CertificateError(f"{kind}: missing or malformed mu_range, leaves or closed_by ({exc})") from None
+    if not isinstance(leaves, list) or not isinstance(tests, list) or len(leaves) != len(tests):
+        raise CertificateError(f"{kind}: leaves and closed_by must be lists of the same length")
+    flint = load_flint()
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        boxes = []
+        for i, (data, test) in enumerate(zip(leaves, tests)):
+            box = box_from_json(data, 4, f"{kind} leaf {i}")
+            if not isinstance(test, str):
+                raise CertificateError(f"{kind} leaf {i}: closed_by must be a string, got {test!r}")
+            failure = check_leaf(kind, box, test)
+            if failure is not None:
+                return f"{kind} leaf {i} {show(box)}: {failure}"
+            boxes.append(box)
+        unit = (Fraction(0), Fraction(1))
+        missing = uncovered(boxes, ((lo, hi), unit, unit, unit), _fundamental)
+        if missing is not None:
+            return f"{kind}: no leaf covers {show(missing)}"
+        return None
+    finally:
+        flint.ctx.prec = old

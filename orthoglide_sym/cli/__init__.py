@@ -33,11 +33,11 @@ def parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser().parse_args(argv)
-        args.run(args)
+        status = args.run(args)
     except (UsageError, OrthoglideError) as exc:
         print(f"orthoglide: error: {exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so that the exit-time flush is silent too
         return 1
-    return 0
+    return int(status or 0)

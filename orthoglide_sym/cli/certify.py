@@ -1,40 +1,50 @@
-"""`orthoglide certify`: rigorous enclosures of the constants, Proposition 1, the Corollary, and the
-prototype's joint-space singularity-freeness."""
+"""`orthoglide certify`: rigorous enclosures of the constants, certificates of Propositions 1-2 and the Corollary,
+the prototype's joint-space singularity-freeness; `--check FILE` re-verifies a recorded certificate."""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from fractions import Fraction
+from pathlib import Path
 from typing import Any
 
 from .. import certify
 from ..atomic import write_atomic
+from ..certify import largest_cube, leaves, transmission
 from ..errors import InputError
 from ..progress import bar
 from .support import output_file
 
-WHAT = ("constants", "prop1", "corollary", "singularity", "all")
-# the settings of the recorded certificates (derivations/certificates.json) and the default run
-DEPTH = {"prop1": certify.MAX_DEPTH, "corollary": certify.MAX_DEPTH - 2}
+PROPOSITIONS = ("prop1", "corollary", "prop2")
+WHAT = ("constants", *PROPOSITIONS, "singularity", "all")
 
 
-def record(what: str, quiet: bool = True) -> tuple[dict[str, Any], list[certify.BoxReport]]:
-    """The deterministic certificate content for `what`, and the box reports (with their timings)."""
+def _proposition(kind: str, mu_range: tuple[Fraction, Fraction], quiet: bool) -> tuple[dict[str, Any], certify.Search]:
+    progress = bar(kind, quiet)
+    if kind == "prop2":
+        search = certify.certify_largest_cube(mu_range, progress=progress)
+        return largest_cube.record(mu_range, largest_cube.MAX_DEPTH, search), search
+    search = certify.certify_transmission(kind, mu_range, progress=progress)
+    return transmission.record(kind, mu_range, transmission.MAX_DEPTH, search), search
+
+
+def record(what: str, quiet: bool = True, mu_range: tuple[Fraction, Fraction] | None = None) -> tuple[dict[str, Any], list[tuple[str, certify.Search]]]:
+    """The deterministic certificate content for `what`, and the searches (with their timings)."""
     out: dict[str, Any] = {}
-    reports = []
+    searches = []
     if what in ("constants", "all"):
         out["constants"] = {
             name: {**e.as_dict(), "width": f"{float(e.width):.3e}", "method": e.method} for name, e in certify.enclose_constants().items()
         }
     if what in ("singularity", "all"):
         out["singularity"] = [r.as_dict() for r in certify.prototype_singularity()]
-    for kind in certify.KINDS:
+    for kind in PROPOSITIONS:
         if what in (kind, "all"):
-            report = certify.certify_transmission(kind, max_depth=DEPTH[kind], progress=bar(kind, quiet))
-            reports.append(report)
-            out[kind] = report.as_dict()
-    return out, reports
+            out[kind], search = _proposition(kind, mu_range or certify.DOMAIN, quiet)
+            searches.append((kind, search))
+    return out, searches
 
 
 def _singularity_outcome(r: dict[str, Any]) -> str:
@@ -45,37 +55,104 @@ def _singularity_outcome(r: dict[str, Any]) -> str:
     return f"undecided ({r['undecided']} boxes at the smallest size)"
 
 
-def run(args: argparse.Namespace) -> None:
+def _summary(kind: str, section: dict[str, Any], seconds: float) -> str:
+    lo, hi = section["mu_range"]
+    tests = ", ".join(f"{k} {v}" for k, v in section["by_test"].items())
+    return (
+        f"{kind}: mu in [{lo}, {hi}]: {section['certified']} leaves ({tests}), {len(section['undecided'])} undecided, "
+        f"{len(section['refuted'])} refuted; {section['boxes_processed']} boxes, depth {section['depth']}; {seconds:.1f} s"
+    )
+
+
+def _check(args: argparse.Namespace) -> int:
+    try:
+        data = json.loads(Path(args.check).read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(f"--check: cannot read {args.check!r}: {exc.strerror or exc}") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InputError(f"--check: {args.check!r} is not a JSON record ({exc})") from None
+    try:
+        results = certify.check_record(data)
+    except certify.CertificateError as exc:
+        print(f"certificate FAILS: {exc}")
+        return 1
+    holds = all(r.failure is None for r in results)
+    if args.json:
+        print(json.dumps({"holds": holds, "sections": [dataclasses.asdict(r) for r in results]}, indent=2))
+        return 0 if holds else 1
+    lines = []
+    for r in results:
+        if r.failure is None:
+            lines.append(f"{r.name}: {r.leaves} leaves re-verified, covering mu in [{r.mu_range[0]}, {r.mu_range[1]}] up to {r.symmetry} ({r.seconds:.1f} s)")
+        else:
+            lines.append(f"certificate FAILS: {r.failure}")
+    print("\n".join(lines))
+    return 0 if holds else 1
+
+
+def _mu_range(args: argparse.Namespace) -> tuple[Fraction, Fraction] | None:
+    if args.mu_min is None and args.mu_max is None:
+        return None
+    if args.what not in PROPOSITIONS:
+        raise InputError("--mu-min and --mu-max choose the range of one proposition: use them with --what prop1, corollary or prop2")
+    lo, hi = certify.DOMAIN
+    values = []
+    for option, text, default in (("--mu-min", args.mu_min, lo), ("--mu-max", args.mu_max, hi)):
+        if text is None:
+            values.append(default)
+            continue
+        try:
+            values.append(Fraction(text))
+        except (ValueError, ZeroDivisionError):
+            raise InputError(f"{option} must be a number or a fraction p/q, got {text!r}") from None
+    if not 0 < values[0] < values[1] < 1:
+        raise InputError(f"--mu-min and --mu-max must satisfy 0 < mu-min < mu-max < 1, got {values[0]} and {values[1]}")
+    return values[0], values[1]
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.check is not None:
+        if args.record is not None or args.what != "all" or args.mu_min is not None or args.mu_max is not None:
+            raise InputError("--check verifies a recorded certificate: use it alone (with --json or --quiet at most)")
+        return _check(args)
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
+    mu_range = _mu_range(args)
     target = None if args.record is None else output_file("--record", args.record)
-    data, reports = record(args.what, args.quiet)
+    data, searches = record(args.what, args.quiet, mu_range)
     if target is not None:
         try:
-            write_atomic(target, json.dumps(data, indent=2) + "\n")
+            write_atomic(target, leaves.dumps(data) + "\n")
         except OSError as exc:
             raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
     if args.json:
         if args.what == "constants":
             print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))
         else:
-            for report in reports:
-                data[report.kind]["seconds"] = round(report.seconds, 3)
+            for kind, search in searches:
+                data[kind]["seconds"] = round(search.seconds, 3)
             print(json.dumps(data, indent=2))
-        return
+        return 0
     lines = []
     for name, e in data.get("constants", {}).items():
         lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
     for r in data.get("singularity", []):
         lines.append(f"{r['label']}: W_rho {_singularity_outcome(r)}; {r['boxes_processed']} boxes")
-    lines += [r.summary() for r in reports]
+    lines += [_summary(kind, data[kind], search.seconds) for kind, search in searches]
     print("\n".join(lines))
+    return 0
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser("certify", help="rigorous enclosures (arb balls): the constants, Proposition 1, the Corollary, the prototype's singularity-freeness")
+    p = sub.add_parser(
+        "certify",
+        help="rigorous enclosures (arb balls): the constants, Propositions 1-2, the Corollary, the prototype's singularity-freeness",
+    )
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
+    p.add_argument("--mu-min", metavar="A", help="with --what prop1, corollary or prop2: the lower end of mu (a number or p/q)")
+    p.add_argument("--mu-max", metavar="B", help="with --what prop1, corollary or prop2: the upper end of mu")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
+    p.add_argument("--check", metavar="FILE", help="re-verify the certificates recorded in FILE without searching: exit 0 if all hold, 1 if not")
     p.set_defaults(run=run)

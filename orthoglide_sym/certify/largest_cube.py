@@ -1,0 +1,242 @@
+"""Proposition 2: the largest cube inside W_rho(Q+, Q-) has the vertices Q*+ and Q-, by branch and bound.
+
+W_rho is the set of points p (inside the cylinders p_j^2 + p_k^2 <= 1) whose joint values (3), branch
+s = +1, lie in [rho_min, rho_max] = [rho(Q-), rho(Q+)] of (38). Over a cube [l, l + s]^3 (faces parallel to
+the coordinate planes, as the paper argues) rho_i = p_i + sqrt(1 - p_j^2 - p_k^2) is largest at p_i = l_i + s
+with p_j^2 + p_k^2 smallest (d_j^2 + d_k^2, d_j the distance from 0 to [l_j, l_j + s]) and smallest at p_i = l_i
+with p_j^2 + p_k^2 largest (D_j^2 + D_k^2, D_j = max(|l_j|, |l_j + s|)), so the cube lies in W_rho iff
+
+    rho_i(l_i + s, d_j, d_k) <= rho_max,  rho_i(l_i, D_j, D_k) >= rho_min,  D_j^2 + D_k^2 <= 1   (i = x, y, z).
+
+Let p_min = p(Q-) < 0, p* = p(Q*+) = rho_max - 1 > 0, s* = p* - p_min, and suppose |p_min| > p*.
+
+* Lemma. If every [l_j, l_j + s*] holds 0 (then d = 0), the first inequality gives l_i + s* <= p*, so
+  l_i <= p_min < 0 and D_j = |l_j| >= |p_min| >= p*; the second gives l_i >= rho_min - sqrt(1 - 2 p_min^2) = p_min.
+  So l = (p_min, p_min, p_min): the only such cube is C* = [p_min, p*]^3, and it lies in W_rho (with equality at
+  Q- and at (p*, 0, 0)).
+* Every other corner l in [-1, 1]^3 (a cube in the cylinders has its coordinates in [-1, 1]) violates one of
+  the inequalities for s = s*: shown on boxes of (mu, l) by ball arithmetic.
+
+A cube of edge s >= s* inside W_rho holds cubes of edge s* inside W_rho at every corner position it allows;
+each must be C*, so s = s* and the cube is C*: the largest cube is C*, with vertices Q- and Q*+ (on the
+Q-axis, p_min < p* < p(Q+)). The inequalities are invariant under permutations of the axes (claim
+certificate-symmetry), so the boxes cover l_x <= l_y <= l_z.
+
+Tests: lemma (the box lies where every interval holds 0, and |p_min| > p* > 0 > p_min, 2 p_min^2 < 1,
+p* < p(Q+) on its mu interval), above-i, below-i (some joint i certainly beyond rho_max or below rho_min;
+p_j^2 + p_k^2 is clipped at 1, beyond which the cube leaves the cylinder of leg i), outside-i (the cube
+certainly leaves the cylinder of leg i).
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from fractions import Fraction
+from types import ModuleType
+from typing import Any
+
+from ..validate import callback, integer
+from .balls import ball, load_flint
+from .leaves import Box, CertificateError, Search, box_from_json, box_json, branch_and_bound, show, uncovered
+from .taylor import box_models
+from .transmission import DOMAIN, HALF, PREC, _range
+
+MAX_DEPTH = 90  # the corners' box is [-1, 1]^3 and the cubes shrink like 1 - mu
+MAX_DEPTH_LIMIT = 300
+STATEMENT = (
+    "among the cubes with faces parallel to the coordinate planes inside W_rho(Q+, Q-), the largest is [p(Q-), rho(Q+) - 1]^3, "
+    "with vertices Q- and Q*+ (p(Q*+) = rho(Q+) - 1, between Q- and Q+), and it is the only one of its size"
+)
+AXES = "xyz"
+TESTS = {
+    "lemma": "every interval [l_j, l_j + s*] holds 0, and |p_min| > p* > 0 > p_min, 2 p_min^2 < 1, p* < p(Q+): only C* fits",
+    **{f"above-{a}": f"rho_{a} > rho_max at a point of the cube, or the cube lies outside the cylinder of leg {a}" for a in AXES},
+    **{f"below-{a}": f"rho_{a} < rho_min at a point of the cube, or the cube leaves the cylinder of leg {a}" for a in AXES},
+    **{f"outside-{a}": f"the cube leaves the cylinder of leg {a}: p_j^2 + p_k^2 > 1 at its farthest point" for a in AXES},
+}
+SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover l_x <= l_y <= l_z"
+
+
+def _generated() -> ModuleType:
+    load_flint()
+    return importlib.import_module("orthoglide_sym.generated.propositions")
+
+
+def branch(mu: tuple[Fraction, Fraction]) -> str | None:
+    lo, hi = mu
+    return "below_half" if hi <= HALF else "above_half" if lo >= HALF else None
+
+
+def _limits(name: str, mu: Any) -> tuple[Any, Any, Any, Any]:
+    """(rho_min, rho_max, p_min, p*) at mu (a ball, or a Taylor model in mu)."""
+    values: tuple[Any, Any, Any, Any] = getattr(_generated(), f"largest_cube_{name}")(mu)
+    return values
+
+
+def _distance(lo: Any, s: Any) -> Any:
+    """The distance from 0 to [l, l + s] over the ball l."""
+    flint = load_flint()
+    return flint.arb(0).max(lo.max(-(lo + s)))
+
+
+def _farthest(lo: Any, s: Any) -> Any:
+    return abs(lo).max(abs(lo + s))
+
+
+def _infeasible(name: str, box: Box) -> str | None:
+    """The name of a constraint the cube [l, l + s*]^3 violates for every (mu, l) of the box, or None."""
+    gen = _generated()
+    rho_min, rho_max, p_min, p_star = _limits(name, ball(*box[0]))
+    s = p_star - p_min
+    corner = [ball(lo, hi) for lo, hi in box[1:]]
+    near = [_distance(c, s) for c in corner]
+    far = [_farthest(c, s) for c in corner]
+    one = load_flint().arb(1)
+    for i in range(3):
+        j, k = (a for a in range(3) if a != i)
+        if far[j] ** 2 + far[k] ** 2 > 1:
+            return f"outside-{AXES[i]}"
+        # rho_i decreases in q = p_j^2 + p_k^2: its value at the end of the range of q bounds it (q clipped at 1,
+        # beyond which the cube leaves the cylinder of leg i, outside W_rho either way)
+        if gen.joint_value(corner[i] + s, (near[j] ** 2 + near[k] ** 2).upper().min(one)) > rho_max:
+            return f"above-{AXES[i]}"
+        if gen.joint_value(corner[i], (far[j] ** 2 + far[k] ** 2).lower().min(one)) < rho_min:
+            return f"below-{AXES[i]}"
+    return None
+
+
+def _lemma(name: str, box: Box) -> bool:
+    """The box lies where every interval holds 0, and the lemma's conditions hold on its mu interval (Taylor models in mu)."""
+    flint = load_flint()
+    lo, hi = box[0]
+    (mu,) = box_models([ball((lo + hi) / 2, (lo + hi) / 2)], [ball((hi - lo) / 2, (hi - lo) / 2)])
+    _, _, p_min, p_star = _limits(name, mu)
+    b = _generated().prop1_cube_above_half(mu)[1] if name == "above_half" else _generated().prop1_cube_below_half(mu)[1]
+    p_plus = (1 - mu) * b  # p(Q+)
+    s = (p_star - p_min).range()
+    inside = all(flint.arb(flint.fmpq(c_hi.numerator, c_hi.denominator)) <= 0 for _, c_hi in box[1:]) and all(
+        flint.arb(flint.fmpq(c_lo.numerator, c_lo.denominator)) + s >= 0 for c_lo, _ in box[1:]
+    )
+    conditions = (-p_min).range() > 0, p_star.range() > 0, (-p_min - p_star).range() > 0, (1 - 2 * p_min * p_min).range() > 0, (p_plus - p_star).range() > 0
+    return inside and all(conditions)
+
+
+def run_test(name: str, box: Box, test: str) -> bool:
+    try:
+        if test == "lemma":
+            return _lemma(name, box)
+        return _infeasible(name, box) == test
+    except (ValueError, ZeroDivisionError):
+        return False
+
+
+def _close(box: Box) -> tuple[str | None, list[float]]:
+    name = branch(box[0])
+    if name is None:
+        raise AssertionError("a cell across mu = 1/2")
+    if run_test(name, box, "lemma"):
+        return "lemma", []
+    try:
+        test = _infeasible(name, box)
+    except (ValueError, ZeroDivisionError):
+        test = None
+    if test is not None:
+        return test, []
+    lo, hi = box[0]
+    scale = min(lo, 1 - hi)  # mu moves the cube by about its own distance to 0 or 1
+    return None, [4 * float((hi - lo) / scale)] + [float(b - a) / float(1 - hi) for a, b in box[1:]]
+
+
+def _sorted(box: Box) -> bool:
+    """Does the box meet the interior of l_x <= l_y <= l_z?"""
+    (x0, x1), (y0, y1), (z0, z1) = box[1:]
+    return x0 < y1 and y0 < z1 and x0 < z1
+
+
+def cells(mu_range: tuple[Fraction, Fraction]) -> list[tuple[Fraction, Fraction]]:
+    """The mu range cut at 1/2 and at dyadic points, geometric towards 0 and 1 (ball arithmetic in mu needs widths
+    of the order of the distance to the ends)."""
+    lo, hi = mu_range
+    cuts = {Fraction(1, 2**k) for k in range(1, 64)} | {1 - Fraction(1, 2**k) for k in range(2, 64)} | {Fraction(k, 8) for k in range(1, 8)}
+    ordered = [lo, *sorted(c for c in cuts if lo < c < hi), hi]
+    return list(zip(ordered, ordered[1:]))
+
+
+def certify_largest_cube(
+    mu_range: tuple[Fraction, Fraction] = DOMAIN,
+    *,
+    max_depth: int = MAX_DEPTH,
+    progress: Callable[[float, float, str], None] | None = None,
+) -> Search:
+    """Branch and bound over (mu, l): Proposition 2 for mu in mu_range."""
+    lo, hi = _range(mu_range)
+    max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
+    progress = callback("progress", progress)
+    flint = load_flint()
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        corners = (Fraction(-1), Fraction(1))
+        roots = [((a, b), corners, corners, corners) for a, b in cells((lo, hi))]
+        return branch_and_bound(roots, _close, _sorted, max_depth, lambda box: None, progress)
+    finally:
+        flint.ctx.prec = old
+
+
+def record(mu_range: tuple[Fraction, Fraction], max_depth: int, search: Search) -> dict[str, Any]:
+    return {
+        "statement": STATEMENT,
+        "mu_range": [str(v) for v in mu_range],
+        "box": "mu, then the corner l of the cube [l, l + s*]^3, s* = rho(Q+) - 1 - p(Q-), l in [-1, 1]^3",
+        "symmetry": SYMMETRY,
+        "tests": TESTS,
+        "max_depth": max_depth,
+        "boxes_processed": search.processed,
+        "depth": search.deepest,
+        "certified": len(search.leaves),
+        "by_test": search.tally(),
+        "undecided": [box_json(b) for b in search.undecided],
+        "refuted": search.refuted,
+        "holds": not search.undecided and not search.refuted,
+        "leaves": [box_json(b) for b, _ in search.leaves],
+        "closed_by": [t for _, t in search.leaves],
+    }
+
+
+def check(section: dict[str, Any]) -> str | None:
+    """Re-verify a recorded certificate of Proposition 2 without searching (see transmission.check)."""
+    try:
+        lo, hi = (Fraction(v) for v in section["mu_range"])
+        leaves, tests = section["leaves"], section["closed_by"]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CertificateError(f"prop2: missing or malformed mu_range, leaves or closed_by ({exc})") from None
+    if not isinstance(leaves, list) or not isinstance(tests, list) or len(leaves) != len(tests):
+        raise CertificateError("prop2: leaves and closed_by must be lists of the same length")
+    flint = load_flint()
+    old = flint.ctx.prec
+    flint.ctx.prec = PREC
+    try:
+        boxes, lemma_mu = [], []
+        for i, (data, test) in enumerate(zip(leaves, tests)):
+            box = box_from_json(data, 4, f"prop2 leaf {i}")
+            if test not in TESTS:
+                raise CertificateError(f"prop2 leaf {i}: unknown test {test!r} (expected one of {', '.join(TESTS)})")
+            name = branch(box[0])
+            if name is None:
+                return f"prop2 leaf {i} {show(box)}: its mu interval crosses 1/2"
+            if not run_test(name, box, test):
+                return f"prop2 leaf {i} {show(box)}: test {test} fails"
+            boxes.append(box)
+            if test == "lemma":
+                lemma_mu.append((box[0],))
+        corners = (Fraction(-1), Fraction(1))
+        missing = uncovered(boxes, ((lo, hi), corners, corners, corners), _sorted)
+        if missing is not None:
+            return f"prop2: no leaf covers {show(missing)}"
+        gap = uncovered(lemma_mu, ((lo, hi),), lambda b: True)
+        if gap is not None:
+            return f"prop2: the lemma (C* inside W_rho) is not shown for mu in {show(gap)}"
+        return None
+    finally:
+        flint.ctx.prec = old
