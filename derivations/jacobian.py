@@ -10,7 +10,7 @@ from functools import cache
 import sympy as sp
 
 from . import kinematics, printed
-from .claims import Claim, check_equal, compare, text, verdict_from
+from .claims import Check, Claim, check_equal, compare, text, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, chi, constraint_equations, px, py, pz, rx, ry, rz
 
@@ -232,7 +232,8 @@ def _qaxis_claims() -> Iterator[Claim]:
         ),
     )
     printed_chi_of_rho = qaxis_chi_of_rho()
-    check = check_equal(rho_of_chi.subs(chi, printed_chi_of_rho), r, {r: (sp.Rational(1, 10), sp.Rational(6, 5)), L: (1, 1)})
+    proved = _inverse_proof(rho_of_chi, printed_chi_of_rho)
+    check = proved or check_equal(rho_of_chi.subs(chi, printed_chi_of_rho), r, {r: (sp.Rational(1, 10), sp.Rational(6, 5)), L: (1, 1)})
     yield verdict_from(
         "eq7-inverse",
         SECTION_Q,
@@ -245,6 +246,24 @@ def _qaxis_claims() -> Iterator[Claim]:
             "root of rho(chi)^2 = rho^2 with chi(L) = 0, rationalised by its conjugate so that it stays regular at "
             "rho = L/sqrt(2); rho(chi(rho)) = rho: " + check.evidence
         ),
+    )
+
+
+def _inverse_proof(rho_of_chi: sp.Expr, chi_of_rho: sp.Expr) -> Check | None:
+    """rho(chi(rho)) = rho for 0 < rho < sqrt(3/2) L, symbolically: with s = sqrt(3L^2 - 2rho^2) > 0, the square
+    identity rho(chi)^2 = rho^2 is a polynomial one modulo s^2 = 3L^2 - 2rho^2, and 1 - chi(rho) > 0 makes
+    rho(chi) = L(1 - chi)/sqrt(1 + 2chi^2) the positive root. None if either step does not close."""
+    s = sp.Symbol("s", positive=True)
+    c = chi_of_rho.subs(sp.sqrt(3 * L**2 - 2 * r**2), s)
+    square = sp.numer(sp.together(rho_of_chi.subs(chi, c) ** 2 - r**2))
+    margin = sp.factor(1 - c)
+    if sp.rem(sp.expand(square), s**2 - (3 * L**2 - 2 * r**2), s) != 0 or not margin.is_positive or not (rho_of_chi.subs(chi, c) / (1 - c)).is_positive:
+        return None
+    return Check(
+        True,
+        "symbolic",
+        f"rho(chi(rho))^2 - rho^2 reduces to 0 modulo s^2 = 3L^2 - 2rho^2 (s = sqrt(3L^2 - 2rho^2)), and 1 - chi(rho) = {text(margin)} > 0, "
+        "so rho(chi(rho)) = rho",
     )
 
 
