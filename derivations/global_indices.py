@@ -375,6 +375,16 @@ def _singular_free_claim() -> Claim:
     )
 
 
+def _inverts_above_one(back: sp.Expr) -> bool:
+    """Does `back`, a formula for mu_max evaluated at a joint bound for mu, equal mu for every mu > 1 (mu = 1 + x, x > 0)?"""
+    x = sp.Symbol("x", positive=True)
+
+    def factored(e: sp.Expr) -> sp.Expr:
+        return e.replace(lambda z: z.is_Pow and z.exp.is_Rational and z.exp.q == 2, lambda z: sp.factor(z.base) ** z.exp)
+
+    return bool(sp.simplify(factored(sp.simplify(factored(back.subs(mu, 1 + x)))) - (1 + x)) == 0)
+
+
 def _neighbourhood_claims() -> Iterator[Claim]:
     chis = {"chi_Q": (printed.CHI_Q, chi_q()), "chi_R": (printed.CHI_R, chi_r())}
     for name, (paper, derived) in chis.items():
@@ -464,6 +474,9 @@ def _neighbourhood_claims() -> Iterator[Claim]:
                     if good and min(good) > max(bad)
                     else f"{key} fails at mu = {text(bad[0])} (gives {mpmath.nstr(got, 8)})"
                 )
+        proved = eq == "34" and all(_inverts_above_one(expr.subs(var, forms[eq][key])) for key, (expr, var) in parts.items())
+        if proved:
+            rows.append("symbolic: with mu = 1 + x, x > 0, each formula at its printed bound simplifies to mu (roots of squares factored)")
         yield verdict_from(
             f"eq{eq}",
             SECTION,
@@ -472,7 +485,7 @@ def _neighbourhood_claims() -> Iterator[Claim]:
             "; ".join(rows),
             holds=not restricted,
             holds_on="; ".join(restricted) or None,
-            method="numeric",
+            method="symbolic" if proved else "numeric",
             evidence=(
                 "the derived point formula for mu evaluated at the printed joint bound, on a grid of mu, 30 digits: "
                 + "; ".join(rows + restricted)
