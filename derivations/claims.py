@@ -91,13 +91,15 @@ def check_equal(
     derived: sp.Expr | sp.MatrixBase,
     domain: Mapping[sp.Symbol, tuple[object, object]] | None = None,
     points: int = 6,
+    onto: tuple[Mapping[sp.Symbol, sp.Expr], str] | None = None,
 ) -> Check:
     """Is `paper` identically equal to `derived` on `domain`?
 
-    First SymPy's simplify on the difference (an identity proof); when that does not
-    close, evaluation of the difference at `points` rational points of `domain` with
-    50 significant digits (a numeric check, tolerance 1e-40). A nonzero difference at
-    some point is a counterexample and is reported in the evidence.
+    First SymPy's simplify on the difference (an identity proof); then, if `onto` = (substitution,
+    description) is given, simplify after that substitution, a parametrisation onto the domain where
+    the square roots are real (an identity proof there); when neither closes, evaluation of the
+    difference at `points` rational points of `domain` with 50 significant digits (a numeric check,
+    tolerance 1e-40). A nonzero difference at some point is a counterexample and is reported in the evidence.
     """
     domain = domain or {}
     pm, dm = sp.Matrix([paper]) if not isinstance(paper, sp.MatrixBase) else paper, (
@@ -108,6 +110,8 @@ def check_equal(
     diff = (pm - dm).applyfunc(lambda e: sp.simplify(sp.radsimp(sp.simplify(e))))
     if all(e == 0 for e in diff):
         return Check(True, "symbolic", "identity: sympy.simplify(printed - derived) == 0")
+    if onto is not None and all(sp.simplify(e.subs(onto[0])) == 0 for e in diff):
+        return Check(True, "symbolic", f"identity on the domain: sympy.simplify(printed - derived) == 0 after {onto[1]}")
     names = sorted(set().union(*(e.free_symbols for e in diff)), key=lambda s: s.name)
     rng = random.Random(20040101)
     worst = mpmath.mpf(0)
@@ -145,12 +149,13 @@ def compare(
     *,
     derivation: str,
     domain: Mapping[sp.Symbol, tuple[object, object]] | None = None,
+    onto: tuple[Mapping[sp.Symbol, sp.Expr], str] | None = None,
 ) -> Claim:
     """Claim for a printed formula: confirmed when equal to our derivation, else an erratum.
 
-    `derivation` says how `derived` was obtained from eq. (1).
+    `derivation` says how `derived` was obtained from eq. (1); `onto` as in `check_equal`.
     """
-    check = check_equal(paper, derived, domain)
+    check = check_equal(paper, derived, domain, onto=onto)
     return Claim(
         id=id,
         section=section,

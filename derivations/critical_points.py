@@ -22,6 +22,7 @@ from .model import RHO, L, P, chi, constraint_equations
 
 SECTION = "5.1"
 a = sp.Symbol("a", real=True)  # the Cartesian coordinate of the point
+Y = sp.Symbol("y", real=True)  # a parameter of a onto the interval where a point exists
 r, sigma = printed.r, printed.sigma
 KINDS = ("Q", "R", "S")
 PLACEMENT = {"Q": (a, a, a), "R": (a, a, 0), "S": (a, 0, 0)}
@@ -241,6 +242,7 @@ def _edge_claims() -> Iterator[Claim]:
         inverse_jacobian_at("R"),
         derivation="(5) at p = (a,a,0) with rho from (3), s = +1",
         domain={a: A_DOMAIN["R"]},
+        onto=({a: Y / sp.sqrt(2 * (1 + Y**2))}, "a = y/sqrt(2(1 + y^2)), y real, onto |a| < 1/sqrt(2) where the R point exists"),
     )
     yield from _range_claim("eq20", "20", "R", printed.EQ20, printed.EQ20_RANGES)
     yield from _gram_claims("eq21", "21", "R", printed.EQ21, printed.EQ21_LABEL)
