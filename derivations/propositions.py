@@ -4,18 +4,19 @@ Certifying that the transmission factors lie in [mu, 1/mu] means showing M - mu^
 mu^-2 I - M >= 0 for M = J^-1 J^-T (positive semidefinite). Two exact rewritings make the enclosures tight:
 
 * Congruence by W = diag(rho_i - p_i) = diag(w_i), w_i = sqrt(1 - p_j^2 - p_k^2) (L = 1, branch s = +1 of (3)):
-  W J^-1 = Q with rows (w_i e_i - p + p_i e_i), so W M W = Q Q^T, whose diagonal is 1 and whose
-  off-diagonal entries are p_k^2 - p_i w_i - p_j w_j. Hence M - mu^2 I >= 0 iff Q Q^T - mu^2 W^2 >= 0, and
-  mu^-2 I - M >= 0 iff W^2 - mu^2 Q Q^T >= 0: no divisions, no 1/w.
+  M = D_u K D_u with u_i = 1/(p_i - rho_i) and K = B B^T the Gram matrix of the bars (derivations.enclosures),
+  so W M W = K, whose diagonal is 1 and whose off-diagonal entries are, at the point p,
+  p_k^2 - p_i w_i - p_j w_j. Hence M - mu^2 I >= 0 iff K - mu^2 W^2 >= 0, and mu^-2 I - M >= 0 iff
+  W^2 - mu^2 K >= 0: no divisions, no 1/w.
 * Scaling by eps = 1 - mu: the cubes shrink to the isotropic point like eps, so p = eps pi with pi of
   order 1, and both matrices are eps times a matrix whose entries stay of order 1 as mu -> 1 (the
   cancellation of 1 - mu^2 against eps is done here, symbolically, not in ball arithmetic).
 
 A cube is [p_min, p_max]^3 = eps [a, b]^3; a point of it is pi = a + t (b - a), t in [0, 1]^3. The cube ends
-a, b are derived for Proposition 1 (the Q-axis technique, eq. 16, on either side of mu = 1/2 where chi2
-changes branch) and for the Corollary (p(Q*+) = rho(Q+) - 1, and the Q-axis point at the lower limit of
-(36b): the Q- bound for mu >= mu*, the R- bound below), each checked against its unscaled form.
-Proposition 2 uses the joint limits rho(Q-), rho(Q+) of (38), p(Q-), p(Q*+) and the inverse kinematics (3).
+(p_min, p_max) are those of derivations.enclosures.strategy_cubes (Proposition 1 on either side of mu = 1/2,
+where chi2 of (16) changes branch; the Corollary with rho_min the Q- or the R- bound of (36b)); here they are
+divided by eps without cancellation, each checked against its unscaled form. Proposition 2 uses the
+inverse kinematics (3) in the form rho_x(p_x, p_y^2 + p_z^2), and W_rho's limits in terms of the cube ends.
 The functions are printed for python-flint arb (exact constants), for the runtime's certificates.
 """
 
@@ -26,9 +27,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import critical_points as cp
-from . import global_indices as gi
-from . import jacobian, kinematics, printed
+from . import enclosures, jacobian, kinematics, printed
 from .claims import Claim, verdict_from
 from .codegen import Function, Module
 from .model import RHO, L, P, chi
@@ -39,25 +38,24 @@ eps = sp.Symbol("epsilon", positive=True)  # 1 - mu
 a, b = sp.symbols("a b", real=True)  # the scaled cube ends p_min/eps, p_max/eps
 T = sp.symbols("tx ty tz", real=True)  # the point of the cube, in [0, 1]^3
 SIDES = ("lower", "upper")
-BRANCHES = {"prop1": ("below_half", "above_half"), "corollary": ("r_bound", "q_bound")}
+CUBES = ("prop1_lower", "prop1_upper", "corollary_q", "corollary_r")  # the branches of enclosures.strategy_cubes
 
 
 @cache
-def joint_space_gram() -> tuple[sp.Matrix, sp.Matrix]:
-    """(W, Q Q^T) at the point p (L = 1, branch s = +1), from the derived (5) and (3): W M W = Q Q^T."""
-    ik = kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)
-    inverse = jacobian.inverse_jacobian().subs(L, 1).subs(dict(zip(RHO, ik)))
-    w = sp.diag(*[sp.simplify(ik[i] - P[i]) for i in range(3)])
-    q = (w * inverse).applyfunc(sp.simplify)
-    return w, (q * q.T).applyfunc(lambda e: sp.simplify(sp.expand(e)))
+def cartesian_gram() -> tuple[sp.Matrix, sp.Matrix]:
+    """(W^2, K) at the tool point p (L = 1, branch s = +1): W = diag(rho_i - p_i), K = B B^T the bars' Gram matrix
+    (derivations.enclosures), M = D_u K D_u with u_i = 1/(p_i - rho_i), so W M W = K."""
+    at_point = dict(zip(RHO, enclosures.point_pose()))
+    w2 = sp.diag(*[sp.expand(sp.expand(-v).subs(at_point) ** 2) for v in enclosures.axial_parts()])
+    k = enclosures.bar_gram().subs(at_point).applyfunc(sp.expand)
+    return w2, k
 
 
 @cache
 def certificate_matrices() -> dict[str, sp.Matrix]:
-    """Unscaled: lower Q Q^T - mu^2 W^2 (congruent to M - mu^2 I), upper W^2 - mu^2 Q Q^T (to mu^2 (mu^-2 I - M))."""
-    w, g = joint_space_gram()
-    w2 = w.applyfunc(lambda e: sp.expand(e**2))
-    return {"lower": g - mu**2 * w2, "upper": w2 - mu**2 * g}
+    """Unscaled: lower K - mu^2 W^2 (congruent to M - mu^2 I), upper W^2 - mu^2 K (to mu^2 (mu^-2 I - M))."""
+    w2, k = cartesian_gram()
+    return {"lower": k - mu**2 * w2, "upper": w2 - mu**2 * k}
 
 
 PI = sp.symbols("pi_x pi_y pi_z", real=True)  # the scaled point p / eps
@@ -91,59 +89,26 @@ def _q_point(chi_value: sp.Expr) -> sp.Expr:
     return jacobian.qaxis_parametrisation()[1].subs(L, 1).subs(chi, chi_value)
 
 
-CHI2 = {"below_half": 1 - mu, "above_half": (1 / mu - 1) / 2}  # eq. (16): chi2 = min(1 - mu, (1/mu - 1)/2), switch at mu = 1/2
-
-
 def _per_eps(e: sp.Expr) -> sp.Expr:
-    """e / eps, simplified with mu = 1 - eps (e of order eps as mu -> 1, e.g. p(chi) with chi of order eps)."""
+    """e / eps, simplified with mu = 1 - eps (e of order eps as mu -> 1)."""
     return sp.simplify(e.subs(mu, 1 - eps) / eps).subs(eps, 1 - mu)
 
 
 @cache
-def cube_ends() -> dict[tuple[str, str], tuple[sp.Expr, sp.Expr]]:
-    """(a, b) = (p_min, p_max)/eps of the cube of `kind` on each branch; unscaled forms in `unscaled_cube_ends`."""
-    lim = gi.symmetric_limits()
-    rho_plus = lim["Q+"]
-    # p(Q*+) = rho(Q+) - 1 = (rho(Q+)^2 - 1)/(rho(Q+) + 1): rho(Q+)^2 - 1 is rational in mu and vanishes at mu = 1
+def cube_ends() -> dict[str, tuple[sp.Expr, sp.Expr]]:
+    """(a, b) = (p_min, p_max)/eps of the cubes of enclosures.strategy_cubes, without cancellation as mu -> 1:
+    p(chi) with chi of order eps, and p(Q*+) = rho(Q+) - 1 as (rho(Q+)^2 - 1)/(rho(Q+) + 1), rho(Q+)^2 rational in mu."""
+    rho_plus = enclosures.strategy_cubes()["corollary_q"][1] + 1
     star = sp.cancel(sp.together((rho_plus**2 - 1).subs(mu, 1 - eps)) / eps).subs(eps, 1 - mu) / (rho_plus + 1)
-    upper_plus = _per_eps(_q_point((mu - 1) / 2))
+    plus = _per_eps(_q_point((mu - 1) / 2))
+    lower = {name: p_min for name, (p_min, _) in enclosures.strategy_cubes().items()}
     return {
-        ("prop1", "below_half"): (_per_eps(_q_point(CHI2["below_half"])), upper_plus),
-        ("prop1", "above_half"): (_per_eps(_q_point(CHI2["above_half"])), upper_plus),
-        # the Q- bound of (36b) is the joint value of the Q-axis point chi = (1/mu - 1)/2 (global_indices.symmetric_limits)
-        ("corollary", "q_bound"): (_per_eps(_q_point(CHI2["above_half"])), star),
-        ("corollary", "r_bound"): (cp.coordinate_of_limit("Q").subs(printed.r, lim["R-"]) / (1 - mu), star),
+        "prop1_lower": (_per_eps(_q_point(1 - mu)), plus),
+        "prop1_upper": (_per_eps(_q_point((1 / mu - 1) / 2)), plus),
+        "corollary_q": (_per_eps(_q_point((1 / mu - 1) / 2)), star),
+        # mu <= mu* < 0.54: no cancellation to avoid
+        "corollary_r": (lower["corollary_r"] / (1 - mu), star),
     }
-
-
-@cache
-def unscaled_cube_ends() -> dict[tuple[str, str], tuple[sp.Expr, sp.Expr]]:
-    """(p_min, p_max) as the paper defines them: vertices Q-, Q+ of the Q-axis technique; Q-, Q*+ for the Corollary."""
-    lim = gi.symmetric_limits()
-    star = lim["Q+"] - 1
-    upper_plus = _q_point((mu - 1) / 2)
-    vertex = cp.coordinate_of_limit("Q")
-    return {
-        ("prop1", "below_half"): (_q_point(CHI2["below_half"]), upper_plus),
-        ("prop1", "above_half"): (_q_point(CHI2["above_half"]), upper_plus),
-        ("corollary", "q_bound"): (vertex.subs(printed.r, lim["Q-"]), star),
-        ("corollary", "r_bound"): (vertex.subs(printed.r, lim["R-"]), star),
-    }
-
-
-@cache
-def largest_cube() -> dict[str, dict[str, sp.Expr]]:
-    """Proposition 2, per branch of chi2: the joint limits rho(Q-), rho(Q+) of (38), p(Q-) and p(Q*+) = rho(Q+) - 1."""
-    rho_of_chi = jacobian.qaxis_parametrisation()[2].subs(L, 1)
-    out = {}
-    for branch, chi2 in CHI2.items():
-        out[branch] = {
-            "rho_min": sp.simplify(rho_of_chi.subs(chi, chi2)),
-            "rho_max": gi.symmetric_limits()["Q+"],
-            "p_min": _q_point(chi2),
-            "p_star": gi.symmetric_limits()["Q+"] - 1,
-        }
-    return out
 
 
 q = sp.Symbol("q", nonnegative=True)  # p_y^2 + p_z^2
@@ -171,37 +136,37 @@ def claims() -> Iterator[Claim]:
 
 
 def _congruence_claim() -> Claim:
-    w, g = joint_space_gram()
-    ik = kinematics.inverse_kinematics().subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)
+    w2, k = cartesian_gram()
+    ik = enclosures.point_pose()
     inverse = jacobian.inverse_jacobian().subs(L, 1).subs(dict(zip(RHO, ik)))
-    gram = inverse * inverse.T
-    congruent = all(_zero(e) for e in (w * gram * w - g))
-    unit_diagonal = all(g[i, i] == 1 for i in range(3))
+    w = w2.applyfunc(sp.sqrt)
+    congruent = all(_zero(e) for e in (w * inverse * inverse.T * w - k))
+    unit_diagonal = all(k[i, i] == 1 for i in range(3))
     return verdict_from(
         "certificate-congruence",
         SECTION,
-        "W M W = Q Q^T with W = diag(rho_i - p_i): the bounds [mu, 1/mu] as two division-free matrix inequalities",
+        "W M W = K with W = diag(rho_i - p_i), K the bars' Gram matrix: the bounds [mu, 1/mu] as two division-free matrix inequalities",
         "transmission factors in [mu, 1/mu] iff the eigenvalues of M = J^-1 J^-T lie in [mu^2, mu^-2] (Section 4.3)",
-        f"Q Q^T = {sp.sstr(g)}",
+        f"K = {sp.sstr(k)}",
         holds=congruent and unit_diagonal,
         method="symbolic",
         evidence=(
-            "(5) at the inverse kinematics (3), branch s = +1, L = 1; W = diag(w_i), w_i = rho_i - p_i = sqrt(1 - p_j^2 - p_k^2) > 0 "
-            "inside the cylinders; sympy.simplify(W M W - Q Q^T) == 0 for Q = W J^-1, and diag(Q Q^T) = 1. A congruence by an "
-            "invertible matrix keeps the signs of the eigenvalues (Sylvester's law of inertia), so M - mu^2 I >= 0 iff "
-            "Q Q^T - mu^2 W^2 >= 0 and mu^-2 I - M >= 0 iff W^2 - mu^2 Q Q^T >= 0"
+            "M from (5) at the inverse kinematics (3), branch s = +1, L = 1; W = diag(w_i), w_i = rho_i - p_i = sqrt(1 - p_j^2 - p_k^2) > 0 "
+            "inside the cylinders; K = B B^T of derivations.enclosures (the Gram matrix of the bars) at (3): sympy.simplify(W M W - K) == 0 "
+            "and diag(K) = 1. A congruence by an invertible matrix keeps the signs of the eigenvalues (Sylvester's law of inertia), "
+            "so M - mu^2 I >= 0 iff K - mu^2 W^2 >= 0 and mu^-2 I - M >= 0 iff W^2 - mu^2 K >= 0"
         ),
     )
 
 
 def _symmetry_claim() -> Claim:
-    """M, W and Q Q^T are equivariant under permutations of the axes; so are the cubes and the joint box."""
-    w, g = joint_space_gram()
+    """W^2 and K are equivariant under permutations of the axes; so are M, the cubes and the joint box."""
+    w2, k = cartesian_gram()
     ok = True
     for perm in ((1, 0, 2), (1, 2, 0)):
-        swap = dict(zip(P, [P[k] for k in perm]))
+        swap = dict(zip(P, [P[j] for j in perm]))
         pm = sp.Matrix(3, 3, lambda i, j, perm=perm: 1 if perm[i] == j else 0)
-        for m in (w, g):
+        for m in (w2, k):
             ok &= all(_zero(e) for e in (m.xreplace(swap) - pm * m * pm.T))
     return verdict_from(
         "certificate-symmetry",
@@ -212,8 +177,8 @@ def _symmetry_claim() -> Claim:
         holds=ok,
         method="symbolic",
         evidence=(
-            "sympy.simplify of W(P p) - P W(p) P^T and of (Q Q^T)(P p) - P (Q Q^T)(p) P^T is 0 for the transposition (x y) and "
-            "the cycle (x y z), which generate all six permutations; so M = W^-1 Q Q^T W^-1 is equivariant, its eigenvalues "
+            "sympy.simplify of W^2(P p) - P W^2(p) P^T and of K(P p) - P K(p) P^T is 0 for the transposition (x y) and "
+            "the cycle (x y z), which generate all six permutations; so M = W^-1 K W^-1 is equivariant, its eigenvalues "
             "are invariant, and the cube [p_min, p_max]^3 and the joint box [rho_min, rho_max]^3 are permutation-invariant: "
             "every point has a permuted copy with sorted coordinates"
         ),
@@ -224,14 +189,14 @@ def _scaling_claim() -> Claim:
     point = _scaled_point()
     scaled = scaled_matrices()
     ok = all(_zero((eps * s - u.subs(point)).subs(eps, 1 - mu)) for side in SIDES for s, u in zip(scaled[side], certificate_matrices()[side]))
-    ends, plain = cube_ends(), unscaled_cube_ends()
+    ends, plain = cube_ends(), enclosures.strategy_cubes()
     rows = []
-    for key in ends:
-        same = all(_zero((1 - mu) * x - y) for x, y in zip(ends[key], plain[key]))
+    for name in CUBES:
+        same = all(_zero((1 - mu) * x - y) for x, y in zip(ends[name], plain[name]))
         ok &= same
-        rows.append(f"{key[0]} ({key[1].replace('_', ' ')}): (1 - mu)(a, b) = (p_min, p_max) {'proved' if same else 'FAILS'}")
+        rows.append(f"{name.replace('_', ' ')}: (1 - mu)(a, b) = (p_min, p_max) {'proved' if same else 'FAILS'}")
     # the branches of chi2 = min(1 - mu, (1/mu - 1)/2) switch at mu = 1/2 only
-    switch = sp.factor(CHI2["above_half"] - CHI2["below_half"])
+    switch = sp.factor((1 / mu - 1) / 2 - (1 - mu))
     ok &= switch == sp.factor((2 * mu - 1) * (mu - 1) / (2 * mu))
     return verdict_from(
         "certificate-scaling",
@@ -242,33 +207,41 @@ def _scaling_claim() -> Claim:
         holds=ok,
         method="symbolic",
         evidence=(
-            "sympy.simplify(eps B~ - B(eps pi)) == 0 for both matrices; "
+            "sympy.simplify(eps B~ - B(eps pi)) == 0 for both matrices; the cubes (p_min, p_max) of derivations.enclosures: "
             + "; ".join(rows)
             + f"; chi2 = min(1 - mu, (1/mu - 1)/2) of (16): (1/mu - 1)/2 - (1 - mu) = {sp.sstr(switch)}, so 1 - mu below mu = 1/2 "
-            "and (1/mu - 1)/2 above; p(Q*+) = rho(Q+) - 1 is written (rho(Q+)^2 - 1)/(rho(Q+) + 1), rho(Q+)^2 rational in mu"
+            "and (1/mu - 1)/2 above"
         ),
     )
 
 
 def _largest_cube_claim() -> Claim:
+    """W_rho's limits from the cube ends: rho(Q-) = rho_x(p(Q-), 2 p(Q-)^2), rho(Q+) = rho_x(p(Q*+), 0) = 1 + p(Q*+)."""
+    rho_of_chi = jacobian.qaxis_parametrisation()[2].subs(L, 1)
+    cubes = enclosures.strategy_cubes()
+    p_star = cubes["corollary_q"][1]
     rows, ok = [], True
-    for branch, v in largest_cube().items():
-        at_vertex = _zero(joint_value().subs({P[0]: v["p_min"], q: 2 * v["p_min"] ** 2}) - v["rho_min"])
-        star = _zero(joint_value().subs({P[0]: v["p_star"], q: 0}) - v["rho_max"])
-        ok &= at_vertex and star
-        rows.append(f"mu {'<=' if branch == 'below_half' else '>='} 1/2: rho(Q-) = rho_x(p(Q-), 2 p(Q-)^2) {at_vertex}, rho(Q+) = rho_x(p(Q*+), 0) {star}")
+    for name, chi2 in (("prop1_lower", 1 - mu), ("prop1_upper", (1 / mu - 1) / 2)):
+        p_min = cubes[name][0]
+        at_vertex = _zero(joint_value().subs({P[0]: p_min, q: 2 * p_min**2}) - rho_of_chi.subs(chi, chi2))
+        ok &= at_vertex
+        rows.append(f"mu {'<=' if name == 'prop1_lower' else '>='} 1/2: rho_x(p(Q-), 2 p(Q-)^2) = rho(Q-) {at_vertex}")
+    star = _zero(joint_value().subs({P[0]: p_star, q: 0}) - (p_star + 1)) and cubes["corollary_r"][1] == p_star
+    ok &= star
+    rows.append(f"rho_x(p(Q*+), 0) = 1 + p(Q*+) = rho(Q+) {star}")
     return verdict_from(
         "certificate-largest-cube",
         SECTION,
-        "Proposition 2's closed forms: Q- has the joint value rho(Q-), the face point (p(Q*+), 0, 0) the joint value rho(Q+)",
+        "Proposition 2's W_rho from the cube ends: rho_min = rho_x at Q-, rho_max = 1 + p(Q*+), the joint value at (p(Q*+), 0, 0)",
         "p(Q*+) = rho(Q+) - 1 (Proposition 2); rho(Q-) of (38)",
         "; ".join(rows),
         holds=ok,
         method="symbolic",
         evidence=(
-            "eq. (3), branch s = +1, L = 1, as rho_x(p_x, q) with q = p_y^2 + p_z^2: sympy.simplify of rho_x(p(Q-), 2 p(Q-)^2) - rho(Q-) "
-            "and of rho_x(p(Q*+), 0) - rho(Q+) is 0 on both branches of chi2 (16); these are the equalities the lemma of the "
-            "certificate of Proposition 2 uses"
+            "eq. (3), branch s = +1, L = 1, as rho_x(p_x, q) with q = p_y^2 + p_z^2; p(Q-) and p(Q*+) = rho(Q+) - 1 from "
+            "derivations.enclosures.strategy_cubes; rho(Q-) = rho(chi2) of the Q-axis parametrisation (Section 3.2) on both "
+            "branches of chi2 (16): sympy.simplify of the differences is 0. The certificate of Proposition 2 takes rho_min and "
+            "rho_max in these forms"
         ),
     )
 
@@ -286,8 +259,8 @@ def module() -> Module:
             args,
             scaled[side],
             (
-                f"{'Q Q^T - mu^2 W^2' if side == 'lower' else 'W^2 - mu^2 Q Q^T'} at p = (1 - mu)(a + t (b - a)), divided by 1 - mu.\n\n"
-                f"Positive semidefinite iff {'M - mu^2 I' if side == 'lower' else 'mu^-2 I - M'} is, M = J^-1 J^-T (W M W = Q Q^T, L = 1):\n"
+                f"{'K - mu^2 W^2' if side == 'lower' else 'W^2 - mu^2 K'} at p = (1 - mu)(a + t (b - a)), divided by 1 - mu.\n\n"
+                f"Positive semidefinite iff {'M - mu^2 I' if side == 'lower' else 'mu^-2 I - M'} is, M = J^-1 J^-T (W M W = K, L = 1):\n"
                 f"the transmission factors are {'at most 1/mu' if side == 'lower' else 'at least mu'} at the point."
             ),
             names,
@@ -295,49 +268,20 @@ def module() -> Module:
         for side in SIDES
     ]
     what = {
-        ("prop1", "below_half"): "Proposition 1 for mu <= 1/2 (chi2 = 1 - mu)",
-        ("prop1", "above_half"): "Proposition 1 for mu >= 1/2 (chi2 = (1/mu - 1)/2)",
-        ("corollary", "q_bound"): "the Corollary for mu >= mu* (rho_min the Q- bound of (36b))",
-        ("corollary", "r_bound"): "the Corollary for mu <= mu* (rho_min the R- bound of (36b))",
+        "prop1_lower": "Proposition 1 for mu <= 1/2 (chi2 = 1 - mu)",
+        "prop1_upper": "Proposition 1 for mu >= 1/2 (chi2 = (1/mu - 1)/2)",
+        "corollary_q": "the Corollary for mu >= mu* (rho_min the Q- bound of (36b))",
+        "corollary_r": "the Corollary for mu <= mu* (rho_min the R- bound of (36b))",
     }
-    for (kind, branch), ends in cube_ends().items():
-        functions.append(
-            Function(
-                f"{kind}_cube_{branch}",
-                (mu,),
-                ends,
-                f"(a, b) = (p_min, p_max)/(1 - mu) of the cube of {what[kind, branch]}.",
-                ("mu",),
-            )
-        )
-    for branch, values in largest_cube().items():
-        functions.append(
-            Function(
-                f"largest_cube_{branch}",
-                (mu,),
-                tuple(values.values()),
-                f"(rho_min, rho_max, p_min, p_star) of Proposition 2 for mu {'<=' if branch == 'below_half' else '>='} 1/2: the joint limits\n"
-                "rho(Q-), rho(Q+) of (38), p(Q-) and p(Q*+) = rho(Q+) - 1.",
-                ("mu",),
-            )
-        )
-    lim = gi.symmetric_limits()
-    functions.append(
-        Function(
-            "lower_limit_difference",
-            (mu,),
-            lim["Q-"] - lim["R-"],
-            "Q- bound minus R- bound of (36b): the Corollary's rho_min is the Q- bound where it is >= 0, the R- bound where <= 0.",
-            ("mu",),
-        )
-    )
+    for name in CUBES:
+        functions.append(Function(f"{name}_scaled_cube", (mu,), cube_ends()[name], f"(a, b) = (p_min, p_max)/(1 - mu) of the cube of {what[name]}.", ("mu",)))
     functions.append(Function("joint_value", (P[0], q), joint_value(), "rho_x of eq. (3), branch s = +1, L = 1, with q = p_y^2 + p_z^2.", ("px", "q")))
     return Module(
         name="propositions",
         source="propositions",
         doc=(
             "The matrices and closed forms of the certificates of Propositions 1-2 and the Corollary (Section 5.3),\n"
-            "for python-flint arb balls and for Taylor models built on them (L = 1)."
+            "for python-flint arb balls and for the Taylor models of orthoglide_sym.certify.taylor (L = 1)."
         ),
         functions=tuple(functions),
         backend="arb",

@@ -3,23 +3,24 @@ tests behind the leaves are sound (Taylor models enclose, leaves hold where samp
 
 import copy
 import json
-import math
 import subprocess
 import sys
 from fractions import Fraction
 from pathlib import Path
 
-import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from orthoglide_sym.generated import enclosures
 from orthoglide_sym.generated import propositions as gen
 
 from orthoglide_sym import certify, workspace
 from orthoglide_sym.certify import largest_cube, transmission
-from orthoglide_sym.certify.balls import ball, bounds, load_flint
+from orthoglide_sym.certify.balls import bounds, exact_ball, load_flint
+from orthoglide_sym.certify.boxes import Box
+from orthoglide_sym.certify.gradient import Gradient
 from orthoglide_sym.certify.leaves import box_from_json, uncovered
-from orthoglide_sym.certify.taylor import Gradient, TaylorModel, box_models, pairs
+from orthoglide_sym.certify.taylor import Taylor, variables
 from orthoglide_sym.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -71,7 +72,7 @@ def test_recorded_leaves_are_exact_rational_boxes_mu_first():
     for kind in ("prop1", "corollary", "prop2"):
         for leaf in STORED[kind]["leaves"][:50]:
             box = box_from_json(leaf, 4, kind)
-            assert certify.DOMAIN[0] <= box[0][0] < box[0][1] <= certify.DOMAIN[1]
+            assert certify.DOMAIN[0] <= box.bounds[0][0] < box.bounds[0][1] <= certify.DOMAIN[1]
             assert all(isinstance(v, str) for pair in leaf for v in pair)
 
 
@@ -181,7 +182,7 @@ def test_corollary_cells_around_mu_star_have_certified_branches():
     star = certify.enclose_constants()["mu_star"]
     cells = transmission.cells("corollary", (Fraction(1, 2), Fraction(5, 8)))
     names = [transmission.branch("corollary", c) for c in cells]
-    assert names == ["r_bound", "sliver", "q_bound", "q_bound"]
+    assert names == ["corollary_r", "sliver", "corollary_q", "corollary_q"]
     sliver = cells[1]
     assert sliver[0] < Fraction(star.lower) < Fraction(star.upper) < sliver[1] and sliver[1] - sliver[0] <= Fraction(2, 2**60)
 
@@ -196,9 +197,9 @@ def test_leaves_hold_where_sampled(index, u, x, y, z):
     kind = "prop1" if index % 2 else "corollary"
     leaves = STORED[kind]["leaves"]
     box = box_from_json(leaves[index % len(leaves)], 4, kind)
-    mu, tx, ty, tz = (float(lo + (hi - lo) * Fraction(v)) for (lo, hi), v in zip(box, (u, x, y, z)))
-    name = transmission.branch(kind, box[0])
-    ends = transmission._cube_ends(kind, name, ball(Fraction(mu), Fraction(mu)), (Fraction(mu), Fraction(mu)))
+    mu, tx, ty, tz = (float(lo + (hi - lo) * Fraction(v)) for (lo, hi), v in zip(box.bounds, (u, x, y, z)))
+    name = transmission.branch(kind, box.bounds[0])
+    ends = transmission._cube_ends(name, exact_ball(Fraction(mu)), (Fraction(mu), Fraction(mu)))
     a, b = (float(e.mid()) for e in ends)
     p = [(1 - mu) * (a + t * (b - a)) for t in (tx, ty, tz)]
     factors = workspace.transmission_factors(p)
@@ -206,83 +207,73 @@ def test_leaves_hold_where_sampled(index, u, x, y, z):
 
 
 def _sample(box, rng):  # a random rational point of the box
-    return [lo + (hi - lo) * Fraction(rng.randint(0, 1000), 1000) for lo, hi in box]
+    return [lo + (hi - lo) * Fraction(rng.randint(0, 1000), 1000) for lo, hi in box.bounds]
 
 
-@pytest.mark.parametrize("kind, name, side", [("prop1", "above_half", "lower"), ("prop1", "below_half", "upper"), ("corollary", "r_bound", "lower")])
-def test_taylor_models_enclose_the_matrices(kind, name, side):
+@pytest.mark.parametrize("name, side", [("prop1_upper", "lower"), ("prop1_lower", "upper"), ("corollary_r", "lower")])
+def test_taylor_models_enclose_the_matrices(name, side):
     """The second-order models of the generated matrices contain their values at sampled points of the box."""
     import random
 
     rng = random.Random(7)
-    mu = (Fraction(1, 2), Fraction(5, 8)) if name != "below_half" else (Fraction(3, 8), Fraction(1, 2))
-    if name == "r_bound":
-        mu = (Fraction(3, 10), Fraction(2, 5))
-    box = (mu, (Fraction(1, 4), Fraction(1, 2)), (Fraction(1, 2), Fraction(5, 8)), (Fraction(3, 4), Fraction(1)))
-    models = transmission._matrix(kind, name, side, box, transmission._models(box))
+    ranges = {"prop1_upper": (Fraction(1, 2), Fraction(5, 8)), "prop1_lower": (Fraction(3, 8), Fraction(1, 2))}
+    mu = ranges.get(name, (Fraction(3, 10), Fraction(2, 5)))
+    box = Box((mu, (Fraction(1, 4), Fraction(1, 2)), (Fraction(1, 2), Fraction(5, 8)), (Fraction(3, 4), Fraction(1))))
+    models = transmission._matrix(name, side, box, variables(box.centre(), box.half_widths()))
+    centre = box.centre()
     for _ in range(20):
         point = _sample(box, rng)
-        exact = transmission._matrix(kind, name, side, tuple((v, v) for v in point), [ball(v, v) for v in point])
-        u = [(2 * v - lo - hi) / (hi - lo) for v, (lo, hi) in zip(point, box)]
+        exact = transmission._matrix(name, side, Box(tuple((v, v) for v in point)), [exact_ball(v) for v in point])
+        d = [exact_ball(v - c) for v, c in zip(point, centre)]
         for m, value in zip(models, exact):
-            poly = m.c0 + sum((c * ball(w, w) for c, w in zip(m.c1, u)), flint.arb(0))
-            poly += sum((c * ball(u[j] * u[k], u[j] * u[k]) for (j, k), c in zip(pairs(4), m.c2)), flint.arb(0))
-            assert (value - poly).overlaps(flint.arb(0, m.rem)), (point, value, poly, m.rem)
+            assert isinstance(m, Taylor)
+            pairs = [(j, k) for j in range(4) for k in range(j, 4)]
+            quadratic = sum((h * d[j] * d[k] * (1 if j == k else 2) for (j, k), h in zip(pairs, m.H)), flint.arb(0)) / 2
+            poly = m.v + sum((g * dk for g, dk in zip(m.g, d)), flint.arb(0)) + quadratic
+            assert (value - poly).overlaps(flint.arb(0, m.r)), (point, value, poly, m.r)
 
 
 def test_gradient_models_enclose_the_derivatives():
-    """d/dx of a generated function over a box, by Gradient of Taylor models, contains the derivative at sampled points."""
-    box = ((Fraction(1, 2), Fraction(9, 16)),)
-    (x,) = box_models([ball(Fraction(17, 32), Fraction(17, 32))], [ball(Fraction(1, 32), Fraction(1, 32))])
-    a, _ = gen.prop1_cube_above_half(Gradient.seed(x, 0, 1))
+    """d/dmu of a generated function over a box, by a Gradient of Taylor models, contains the derivative at sampled points."""
+    lo, hi = Fraction(1, 2), Fraction(9, 16)
+    (x,) = variables([(lo + hi) / 2], [(hi - lo) / 2])
+    a, _ = gen.prop1_upper_scaled_cube(Gradient.seed(x, 0, 1))
     for k in range(11):
-        v = box[0][0] + (box[0][1] - box[0][0]) * Fraction(k, 10)
-        series = gen.prop1_cube_above_half(flint.arb_series([ball(v, v), 1], prec=2))[0]
-        assert a.partials[0].range().overlaps(series.coeffs()[1])
-        assert a.partials[0].range().contains(series.coeffs()[1])
+        v = lo + (hi - lo) * Fraction(k, 10)
+        series = gen.prop1_upper_scaled_cube(flint.arb_series([exact_ball(v), 1], prec=2))[0]
+        assert a.partials[0].enclosure().contains(series.coeffs()[1])
 
 
 def test_tests_fail_beyond_the_cube():
     """Past Q+ along the diagonal the largest transmission factor exceeds 1/mu: no test proves the bound there, and the
     refutation finds a point with a certified counterexample, which numpy's SVD confirms."""
     mu = (Fraction(3, 5), Fraction(61, 100))
-    box = (mu, (Fraction(1), Fraction(11, 10)), (Fraction(1), Fraction(11, 10)), (Fraction(1), Fraction(11, 10)))
+    box = Box((mu, (Fraction(1), Fraction(11, 10)), (Fraction(1), Fraction(11, 10)), (Fraction(1), Fraction(11, 10))))
     for test in transmission.TESTS:
-        assert not transmission.run_test("prop1", "above_half", "lower", box, test)
+        assert not transmission.run_test("prop1_upper", "lower", box, test)
     counterexample = transmission._refute("prop1", box)
     assert counterexample is not None and counterexample["side"] == "lower"
     m, *t = (Fraction(v) for v in counterexample["point"])
-    a, b = (float(e.mid()) for e in gen.prop1_cube_above_half(ball(m, m)))
+    a, b = (float(e.mid()) for e in gen.prop1_upper_scaled_cube(exact_ball(m)))
     factors = workspace.transmission_factors([float(1 - m) * (a + float(ti) * (b - a)) for ti in t])
-    assert factors.max() > 1 / float(m)
+    lo, hi = (Fraction(v) for v in counterexample["factor"])
+    assert Fraction(counterexample["bound"]) == 1 / m < lo <= Fraction(factors.max()) <= hi
 
 
 def test_prop2_tests_fail_for_a_cube_grown_past_c_star():
     """The corner (p_min - 1/1000, ...): the cube of edge s* there sticks out of W_rho; C*'s own corner is the lemma's."""
     mu = Fraction(3, 5)
-    p_min = sum(bounds(gen.largest_cube_above_half(ball(mu, mu))[2])) / 2
-    box = ((mu, mu + Fraction(1, 10**6)),) + ((p_min - Fraction(1, 10**4), p_min - Fraction(1, 10**5)),) * 3
-    assert largest_cube._infeasible("above_half", box) is not None
-    at_c_star = ((mu, mu + Fraction(1, 10**6)),) + ((p_min - Fraction(1, 10**6), p_min + Fraction(1, 10**6)),) * 3
-    assert largest_cube._infeasible("above_half", at_c_star) is None and largest_cube.run_test("above_half", at_c_star, "lemma")
+    p_min = sum(bounds(enclosures.prop1_upper_cube(exact_ball(mu))[0])) / 2
+    box = Box(((mu, mu + Fraction(1, 10**6)),) + ((p_min - Fraction(1, 10**4), p_min - Fraction(1, 10**5)),) * 3)
+    assert largest_cube._infeasible("prop1_upper", box) is not None
+    at_c_star = Box(((mu, mu + Fraction(1, 10**6)),) + ((p_min - Fraction(1, 10**6), p_min + Fraction(1, 10**6)),) * 3)
+    assert largest_cube._infeasible("prop1_upper", at_c_star) is None and largest_cube.run_test("prop1_upper", at_c_star, "lemma")
 
 
 def test_uncovered_finds_the_hole():
     unit = (Fraction(0), Fraction(1))
-    leaves = [((Fraction(0), Fraction(1, 2)), unit), ((Fraction(1, 2), Fraction(1)), (Fraction(0), Fraction(1, 2)))]
-    hole = uncovered(leaves, (unit, unit), lambda b: True)
-    assert hole is not None and hole[0][0] >= Fraction(1, 2) and hole[1][0] >= Fraction(1, 2)
-    assert uncovered(leaves + [((Fraction(1, 3), Fraction(1)), (Fraction(1, 3), Fraction(1)))], (unit, unit), lambda b: True) is None
-
-
-def test_taylor_model_of_a_product_of_roots():
-    """sqrt(1 - x^2 - y^2) x / (1 + y^2) over a box: the model's range holds the sampled values."""
-    centres, radii = (Fraction(3, 10), Fraction(1, 5)), (Fraction(1, 20), Fraction(1, 10))
-    (x, y) = box_models([ball(c, c) for c in centres], [ball(r, r) for r in radii])
-    model = (1 - x * x - y * y).sqrt() * x / (1 + y * y)
-    assert isinstance(model, TaylorModel)
-    r = model.range()
-    for u in np.linspace(-1, 1, 9):
-        for v in np.linspace(-1, 1, 9):
-            px, py = 0.3 + 0.05 * u, 0.2 + 0.1 * v
-            assert r.contains(flint.arb(math.sqrt(1 - px * px - py * py) * px / (1 + py * py)))
+    leaves = [Box(((Fraction(0), Fraction(1, 2)), unit)), Box(((Fraction(1, 2), Fraction(1)), (Fraction(0), Fraction(1, 2))))]
+    hole = uncovered(leaves, Box((unit, unit)), lambda b: True)
+    assert hole is not None and hole.bounds[0][0] >= Fraction(1, 2) and hole.bounds[1][0] >= Fraction(1, 2)
+    corner = Box(((Fraction(1, 3), Fraction(1)), (Fraction(1, 3), Fraction(1))))
+    assert uncovered(leaves + [corner], Box((unit, unit)), lambda b: True) is None

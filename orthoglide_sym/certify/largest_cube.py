@@ -37,10 +37,13 @@ from types import ModuleType
 from typing import Any
 
 from ..validate import callback, integer
-from .balls import ball, load_flint
-from .leaves import Box, CertificateError, Search, box_from_json, box_json, branch_and_bound, show, uncovered
-from .taylor import box_models
-from .transmission import DOMAIN, HALF, PREC, _range
+from .balls import ball, exact_ball, load_flint, precision
+from .boxes import Box
+from .definite import PREC
+from .leaves import CertificateError, Search, box_from_json, branch_and_bound, show, uncovered
+from .matrices import generated as enclosures
+from .taylor import Taylor, variables
+from .transmission import DOMAIN, FAILURES, HALF, _range
 
 MAX_DEPTH = 90  # the corners' box is [-1, 1]^3 and the cubes shrink like 1 - mu
 MAX_DEPTH_LIMIT = 300
@@ -56,6 +59,7 @@ TESTS = {
     **{f"outside-{a}": f"the cube leaves the cylinder of leg {a}: p_j^2 + p_k^2 > 1 at its farthest point" for a in AXES},
 }
 SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover l_x <= l_y <= l_z"
+CORNERS = (Fraction(-1), Fraction(1))
 
 
 def _generated() -> ModuleType:
@@ -64,20 +68,23 @@ def _generated() -> ModuleType:
 
 
 def branch(mu: tuple[Fraction, Fraction]) -> str | None:
+    """The cube of Proposition 1 whose vertices define W_rho: prop1_lower (mu <= 1/2) or prop1_upper (mu >= 1/2)."""
     lo, hi = mu
-    return "below_half" if hi <= HALF else "above_half" if lo >= HALF else None
+    return "prop1_lower" if hi <= HALF else "prop1_upper" if lo >= HALF else None
 
 
-def _limits(name: str, mu: Any) -> tuple[Any, Any, Any, Any]:
-    """(rho_min, rho_max, p_min, p*) at mu (a ball, or a Taylor model in mu)."""
-    values: tuple[Any, Any, Any, Any] = getattr(_generated(), f"largest_cube_{name}")(mu)
-    return values
+def _limits(name: str, mu: Any) -> tuple[Any, Any, Any, Any, Any]:
+    """(rho_min, rho_max, p_min, p*, p(Q+)) at mu (a ball, or a Taylor model in mu): W_rho's limits as the joint values
+    rho_x(p(Q-), 2 p(Q-)^2) of Q- and 1 + p(Q*+) of (p(Q*+), 0, 0) (claim certificate-largest-cube)."""
+    p_min, p_plus = getattr(enclosures(), f"{name}_cube")(mu)
+    p_star = enclosures().corollary_q_cube(mu)[1]
+    rho_min = _generated().joint_value(p_min, 2 * p_min * p_min)
+    return rho_min, 1 + p_star, p_min, p_star, p_plus
 
 
 def _distance(lo: Any, s: Any) -> Any:
     """The distance from 0 to [l, l + s] over the ball l."""
-    flint = load_flint()
-    return flint.arb(0).max(lo.max(-(lo + s)))
+    return load_flint().arb(0).max(lo.max(-(lo + s)))
 
 
 def _farthest(lo: Any, s: Any) -> Any:
@@ -87,9 +94,9 @@ def _farthest(lo: Any, s: Any) -> Any:
 def _infeasible(name: str, box: Box) -> str | None:
     """The name of a constraint the cube [l, l + s*]^3 violates for every (mu, l) of the box, or None."""
     gen = _generated()
-    rho_min, rho_max, p_min, p_star = _limits(name, ball(*box[0]))
+    rho_min, rho_max, p_min, p_star, _ = _limits(name, ball(*box.bounds[0]))
     s = p_star - p_min
-    corner = [ball(lo, hi) for lo, hi in box[1:]]
+    corner = [ball(lo, hi) for lo, hi in box.bounds[1:]]
     near = [_distance(c, s) for c in corner]
     far = [_farthest(c, s) for c in corner]
     one = load_flint().arb(1)
@@ -106,20 +113,18 @@ def _infeasible(name: str, box: Box) -> str | None:
     return None
 
 
+def _range_of(x: Any) -> Any:
+    return x.enclosure() if isinstance(x, Taylor) else x
+
+
 def _lemma(name: str, box: Box) -> bool:
     """The box lies where every interval holds 0, and the lemma's conditions hold on its mu interval (Taylor models in mu)."""
-    flint = load_flint()
-    lo, hi = box[0]
-    (mu,) = box_models([ball((lo + hi) / 2, (lo + hi) / 2)], [ball((hi - lo) / 2, (hi - lo) / 2)])
-    _, _, p_min, p_star = _limits(name, mu)
-    b = _generated().prop1_cube_above_half(mu)[1] if name == "above_half" else _generated().prop1_cube_below_half(mu)[1]
-    p_plus = (1 - mu) * b  # p(Q+)
-    s = (p_star - p_min).range()
-    inside = all(flint.arb(flint.fmpq(c_hi.numerator, c_hi.denominator)) <= 0 for _, c_hi in box[1:]) and all(
-        flint.arb(flint.fmpq(c_lo.numerator, c_lo.denominator)) + s >= 0 for c_lo, _ in box[1:]
-    )
-    conditions = (-p_min).range() > 0, p_star.range() > 0, (-p_min - p_star).range() > 0, (1 - 2 * p_min * p_min).range() > 0, (p_plus - p_star).range() > 0
-    return inside and all(conditions)
+    (mu,) = variables(box.centre()[:1], box.half_widths()[:1])
+    _, _, p_min, p_star, p_plus = _limits(name, mu)
+    s = _range_of(p_star - p_min)
+    inside = all(exact_ball(hi) <= 0 for _, hi in box.bounds[1:]) and all(exact_ball(lo) + s >= 0 for lo, _ in box.bounds[1:])
+    conditions = (-p_min, p_star, -p_min - p_star, 1 - 2 * p_min * p_min, p_plus - p_star)
+    return inside and all(_range_of(c) > 0 for c in conditions)
 
 
 def run_test(name: str, box: Box, test: str) -> bool:
@@ -127,30 +132,30 @@ def run_test(name: str, box: Box, test: str) -> bool:
         if test == "lemma":
             return _lemma(name, box)
         return _infeasible(name, box) == test
-    except (ValueError, ZeroDivisionError):
+    except FAILURES:
         return False
 
 
 def _close(box: Box) -> tuple[str | None, list[float]]:
-    name = branch(box[0])
+    name = branch(box.bounds[0])
     if name is None:
         raise AssertionError("a cell across mu = 1/2")
     if run_test(name, box, "lemma"):
         return "lemma", []
     try:
         test = _infeasible(name, box)
-    except (ValueError, ZeroDivisionError):
+    except FAILURES:
         test = None
     if test is not None:
         return test, []
-    lo, hi = box[0]
+    lo, hi = box.bounds[0]
     scale = min(lo, 1 - hi)  # mu moves the cube by about its own distance to 0 or 1
-    return None, [4 * float((hi - lo) / scale)] + [float(b - a) / float(1 - hi) for a, b in box[1:]]
+    return None, [4 * float((hi - lo) / scale)] + [float(b - a) / float(1 - hi) for a, b in box.bounds[1:]]
 
 
 def _sorted(box: Box) -> bool:
     """Does the box meet the interior of l_x <= l_y <= l_z?"""
-    (x0, x1), (y0, y1), (z0, z1) = box[1:]
+    (x0, x1), (y0, y1), (z0, z1) = box.bounds[1:]
     return x0 < y1 and y0 < z1 and x0 < z1
 
 
@@ -173,15 +178,9 @@ def certify_largest_cube(
     lo, hi = _range(mu_range)
     max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
     progress = callback("progress", progress)
-    flint = load_flint()
-    old = flint.ctx.prec
-    flint.ctx.prec = PREC
-    try:
-        corners = (Fraction(-1), Fraction(1))
-        roots = [((a, b), corners, corners, corners) for a, b in cells((lo, hi))]
+    with precision(PREC):
+        roots = [Box(((a, b), CORNERS, CORNERS, CORNERS)) for a, b in cells((lo, hi))]
         return branch_and_bound(roots, _close, _sorted, max_depth, lambda box: None, progress)
-    finally:
-        flint.ctx.prec = old
 
 
 def record(mu_range: tuple[Fraction, Fraction], max_depth: int, search: Search) -> dict[str, Any]:
@@ -196,16 +195,17 @@ def record(mu_range: tuple[Fraction, Fraction], max_depth: int, search: Search) 
         "depth": search.deepest,
         "certified": len(search.leaves),
         "by_test": search.tally(),
-        "undecided": [box_json(b) for b in search.undecided],
+        "undecided": [b.as_strings() for b in search.undecided],
         "refuted": search.refuted,
         "holds": not search.undecided and not search.refuted,
-        "leaves": [box_json(b) for b, _ in search.leaves],
+        "leaves": [b.as_strings() for b, _ in search.leaves],
         "closed_by": [t for _, t in search.leaves],
     }
 
 
 def check(section: dict[str, Any]) -> str | None:
-    """Re-verify a recorded certificate of Proposition 2 without searching (see transmission.check)."""
+    """Re-verify a recorded certificate of Proposition 2 without searching (see transmission.check); the lemma leaves'
+    mu intervals must cover the domain too (C* inside W_rho for every mu)."""
     try:
         lo, hi = (Fraction(v) for v in section["mu_range"])
         leaves, tests = section["leaves"], section["closed_by"]
@@ -213,30 +213,22 @@ def check(section: dict[str, Any]) -> str | None:
         raise CertificateError(f"prop2: missing or malformed mu_range, leaves or closed_by ({exc})") from None
     if not isinstance(leaves, list) or not isinstance(tests, list) or len(leaves) != len(tests):
         raise CertificateError("prop2: leaves and closed_by must be lists of the same length")
-    flint = load_flint()
-    old = flint.ctx.prec
-    flint.ctx.prec = PREC
-    try:
+    with precision(PREC):
         boxes, lemma_mu = [], []
         for i, (data, test) in enumerate(zip(leaves, tests)):
             box = box_from_json(data, 4, f"prop2 leaf {i}")
             if test not in TESTS:
                 raise CertificateError(f"prop2 leaf {i}: unknown test {test!r} (expected one of {', '.join(TESTS)})")
-            name = branch(box[0])
+            name = branch(box.bounds[0])
             if name is None:
                 return f"prop2 leaf {i} {show(box)}: its mu interval crosses 1/2"
             if not run_test(name, box, test):
                 return f"prop2 leaf {i} {show(box)}: test {test} fails"
             boxes.append(box)
             if test == "lemma":
-                lemma_mu.append((box[0],))
-        corners = (Fraction(-1), Fraction(1))
-        missing = uncovered(boxes, ((lo, hi), corners, corners, corners), _sorted)
+                lemma_mu.append(Box(box.bounds[:1]))
+        missing = uncovered(boxes, Box(((lo, hi), CORNERS, CORNERS, CORNERS)), _sorted)
         if missing is not None:
             return f"prop2: no leaf covers {show(missing)}"
-        gap = uncovered(lemma_mu, ((lo, hi),), lambda b: True)
-        if gap is not None:
-            return f"prop2: the lemma (C* inside W_rho) is not shown for mu in {show(gap)}"
-        return None
-    finally:
-        flint.ctx.prec = old
+        gap = uncovered(lemma_mu, Box(((lo, hi),)), lambda b: True)
+        return None if gap is None else f"prop2: the lemma (C* inside W_rho) is not shown for mu in {show(gap)}"

@@ -16,17 +16,11 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import OrthoglideError
-
-Interval = tuple[Fraction, Fraction]
-Box = tuple[Interval, ...]
+from .boxes import Box
 
 
 class CertificateError(OrthoglideError):
     """A recorded certificate is malformed (not a failed proof: a file that does not parse as one)."""
-
-
-def box_json(box: Box) -> list[list[str]]:
-    return [[str(lo), str(hi)] for lo, hi in box]
 
 
 def _rational(text: Any, where: str) -> Fraction:
@@ -42,28 +36,22 @@ def box_from_json(data: Any, dimension: int, where: str) -> Box:
     """The box of a record, checked: `dimension` pairs [lower, upper] of rational strings, lower < upper."""
     if not isinstance(data, list) or len(data) != dimension or not all(isinstance(p, list) and len(p) == 2 for p in data):
         raise CertificateError(f"{where}: expected {dimension} pairs [lower, upper], got {json.dumps(data)[:80]}")
-    box = tuple((_rational(lo, where), _rational(hi, where)) for lo, hi in data)
-    if any(lo >= hi for lo, hi in box):
+    bounds = tuple((_rational(lo, where), _rational(hi, where)) for lo, hi in data)
+    if any(lo >= hi for lo, hi in bounds):
         raise CertificateError(f"{where}: an interval is empty or a point: {json.dumps(data)}")
-    return box
+    return Box(bounds)
 
 
 def show(box: Box) -> str:
-    return " x ".join(f"[{lo}, {hi}]" for lo, hi in box)
-
-
-def bisect(box: Box, k: int) -> tuple[Box, Box]:
-    lo, hi = box[k]
-    mid = (lo + hi) / 2
-    return box[:k] + ((lo, mid),) + box[k + 1 :], box[:k] + ((mid, hi),) + box[k + 1 :]
+    return " x ".join(f"[{lo}, {hi}]" for lo, hi in box.bounds)
 
 
 def _contains(outer: Box, inner: Box) -> bool:
-    return all(a <= c and d <= b for (a, b), (c, d) in zip(outer, inner))
+    return all(a <= c and d <= b for (a, b), (c, d) in zip(outer.bounds, inner.bounds))
 
 
 def _overlaps(u: Box, v: Box) -> bool:
-    return all(a < d and c < b for (a, b), (c, d) in zip(u, v))
+    return all(a < d and c < b for (a, b), (c, d) in zip(u.bounds, v.bounds))
 
 
 def uncovered(leaves: Sequence[Box], domain: Box, meets: Callable[[Box], bool]) -> Box | None:
@@ -80,10 +68,7 @@ def uncovered(leaves: Sequence[Box], domain: Box, meets: Callable[[Box], bool]) 
             continue
         if not inside:
             return region
-        cut = _cut(region, inside)
-        k, value = cut
-        low = region[:k] + ((region[k][0], value),) + region[k + 1 :]
-        high = region[:k] + ((value, region[k][1]),) + region[k + 1 :]
+        low, high = region.split(*_cut(region, inside))
         stack.append((high, [b for b in inside if _overlaps(b, high)]))
         stack.append((low, [b for b in inside if _overlaps(b, low)]))
     return None
@@ -93,10 +78,10 @@ def _cut(region: Box, inside: list[Box]) -> tuple[int, Fraction]:
     """A cut of `region` along a leaf end point strictly inside it: one that no leaf straddles if there is one
     (the cuts of the branch and bound itself), nearest the middle, else the first end point found."""
     fallback = None
-    for k, (lo, hi) in enumerate(region):
-        ends = sorted({e for b in inside for e in b[k] if lo < e < hi}, key=lambda e: abs(2 * e - lo - hi))
+    for k, (lo, hi) in enumerate(region.bounds):
+        ends = sorted({e for b in inside for e in b.bounds[k] if lo < e < hi}, key=lambda e: abs(2 * e - lo - hi))
         for e in ends:
-            if all(b[k][1] <= e or b[k][0] >= e for b in inside):
+            if all(b.bounds[k][1] <= e or b.bounds[k][0] >= e for b in inside):
                 return k, e
         if ends and fallback is None:
             fallback = (k, ends[0])
@@ -154,8 +139,8 @@ def branch_and_bound(
                 else:
                     out.undecided.append(box)
             else:
-                k = max(range(len(box)), key=lambda i: weights[i])
-                stack.extend((half, depth + 1) for half in reversed(bisect(box, k)) if meets(half))
+                k = max(range(box.dimension), key=lambda i: weights[i])
+                stack.extend((half, depth + 1) for half in reversed(box.split(k)) if meets(half))
         if progress is not None:
             progress(index + 1, len(roots), f"{out.processed} boxes, {len(out.leaves)} leaves")
     out.seconds = time.perf_counter() - start

@@ -1,267 +1,210 @@
-"""Second-order Taylor models over a box, with arb coefficients, and forward-mode gradients of them.
+"""Second-order Taylor models over a box: what the generated arb code computes when fed boxes.
 
-A `TaylorModel` of f over the box x = c + r u, u in [-1, 1]^n, is a quadratic polynomial in u with ball
-coefficients and a remainder bound R such that for every u in the box
+A `Taylor` value over the box c + [-h, h] (free coordinates only) stands for a function f with
 
-    f(c + r u) in  c0 + sum_j c1_j u_j + sum_{j <= k} c2_jk u_j u_k + [-R, R].
+    f(c + d) = v + g . d + 1/2 d^T H d + e(d),   |e(d)| <= r   for every |d_k| <= h_k,
 
-The polynomial keeps the first- and second-order dependence on every variable exactly (ball arithmetic
-on the coefficients), so the overestimation of plain interval evaluation (the same variable treated as
-independent each time it occurs) is pushed into R, which shrinks like the cube of the box width. This is
-the Taylor-model arithmetic of Berz and Makino at order 2:
+where the balls v, g_k, H_kl contain the exact value, gradient and Hessian of f at c and r bounds
+the Taylor remainder of order three. The class implements +, -, *, /, integer powers and .sqrt(),
+the operations the generated code uses, so `generated.enclosures.gram_from_joints(*variables(box))`
+returns the Taylor model of M = J^-1 J^-T over the box: the coefficients by exact (automatic)
+differentiation in ball arithmetic, the remainder by the Lagrange form of each operation on the
+range of its argument. An operation whose argument's range meets its singularity (1/x at 0,
+sqrt at x <= 0) raises `Undefined`: the box must be split, or is not in the function's domain.
 
-* sums are exact; a product keeps the terms of degree <= 2 and bounds the others by the sums of the
-  coefficient magnitudes (|u_j| <= 1);
-* 1/x and sqrt(x) expand around the constant coefficient a: g(a + h) = g(a) + g'(a) h + g''(a)/2 h^2 + R3,
-  |R3| <= max |g'''| / 6 |h|^3 with g''' enclosed over a + [-|h|, |h|] (an error when that leaves the domain).
-
-`Gradient` carries a value and its partial derivatives through the same operations (the product,
-quotient and chain rules), on any of arb balls, arb series or Taylor models: with Taylor-model entries
-it gives models of the derivatives over the whole box, from which their ranges follow.
-
-Everything here is generic: the functions evaluated are the generated ones (`generated/propositions.py`),
-which use only +, -, *, /, integer powers and square roots.
+Compared with plain ball evaluation over the box (error O(h), blown up by dependency) and with
+the first-order mean-value form (error O(h^2) with a constant inflated by every operation), the
+quadratic part is exact at the centre, so on the boxes where the bounds are decided the error is
+close to the function's true curvature.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from itertools import combinations_with_replacement
+from collections.abc import Sequence
+from fractions import Fraction
+from functools import cache
 from typing import Any
 
-from .balls import load_flint
+from .balls import exact_ball, load_flint
 
 
-def _arb(x: Any) -> Any:
-    flint = load_flint()
-    return x if isinstance(x, flint.arb) else flint.arb(x)
+class Undefined(ArithmeticError):
+    """An operation of the model is not defined on the whole box (1/x with 0 in range, sqrt of x <= 0)."""
 
 
-def magnitude(x: Any) -> Any:
-    """An upper bound of |x| for a ball (or a number), as a ball."""
-    return abs(_arb(x)).upper()
+@cache
+def _pairs(n: int) -> tuple[tuple[int, int], ...]:
+    return tuple((i, j) for i in range(n) for j in range(i, n))
 
 
-_PAIRS: dict[int, list[tuple[int, int]]] = {}
+def _magnitude(x: Any) -> Any:
+    return x.abs_upper()
 
 
-def pairs(n: int) -> list[tuple[int, int]]:
-    """The monomials u_j u_k, j <= k, in the order of `TaylorModel.c2`."""
-    if n not in _PAIRS:
-        _PAIRS[n] = list(combinations_with_replacement(range(n), 2))
-    return _PAIRS[n]
+class Taylor:
+    """A second-order Taylor model (see the module docstring). All models of one evaluation share `h`."""
 
+    __slots__ = ("v", "g", "H", "r", "h", "_lin", "_quad")
 
-class TaylorModel:
-    """f over the box c + r u, u in [-1, 1]^n, as c0 + c1.u + sum c2_jk u_j u_k + [-rem, rem]."""
+    def __init__(self, v: Any, g: tuple[Any, ...], H: tuple[Any, ...], r: Any, h: tuple[Any, ...]) -> None:
+        self.v, self.g, self.H, self.r, self.h = v, g, H, r, h
+        self._lin: Any = None
+        self._quad: Any = None
 
-    __slots__ = ("n", "c0", "c1", "c2", "rem")
+    # ---------------------------------------------------------------- magnitudes over the box
 
-    def __init__(self, n: int, c0: Any, c1: list[Any], c2: list[Any], rem: Any) -> None:
-        self.n, self.c0, self.c1, self.c2, self.rem = n, c0, c1, c2, rem
+    def lin(self) -> Any:
+        """Upper bound of |g . d| over the box."""
+        if self._lin is None:
+            s = self.r * 0
+            for a, hk in zip(self.g, self.h):
+                s += _magnitude(a) * hk
+            self._lin = s
+        return self._lin
 
-    @classmethod
-    def constant(cls, n: int, value: Any) -> TaylorModel:
-        zero = _arb(0)
-        return cls(n, _arb(value), [zero] * n, [zero] * len(pairs(n)), zero)
+    def quad(self) -> Any:
+        """Upper bound of |1/2 d^T H d| over the box."""
+        if self._quad is None:
+            s = self.r * 0
+            for (i, j), a in zip(_pairs(len(self.h)), self.H):
+                term = _magnitude(a) * self.h[i] * self.h[j]
+                s += term if i == j else 2 * term
+            self._quad = s / 2
+        return self._quad
 
-    @classmethod
-    def variable(cls, n: int, j: int, centre: Any, radius: Any) -> TaylorModel:
-        """The j-th coordinate c + r u_j of the box."""
-        zero = _arb(0)
-        c1 = [zero] * n
-        c1[j] = _arb(radius)
-        return cls(n, _arb(centre), c1, [zero] * len(pairs(n)), zero)
+    def spread(self) -> Any:
+        """Upper bound of |f(c + d) - v| over the box."""
+        return self.lin() + self.quad() + self.r
 
-    # ------------------------------------------------------------------ bounds
-
-    def _linear_size(self) -> Any:
-        return sum((magnitude(c) for c in self.c1), _arb(0))
-
-    def _quadratic_size(self) -> Any:
-        return sum((magnitude(c) for c in self.c2), _arb(0))
-
-    def size(self) -> Any:
-        """An upper bound of |f| over the box."""
-        return magnitude(self.c0) + self._linear_size() + self._quadratic_size() + self.rem
-
-    def range(self) -> Any:
-        """A ball containing f over the box (u_j^2 ranges over [0, 1], u_j u_k over [-1, 1])."""
+    def enclosure(self) -> Any:
+        """A ball containing f over the whole box."""
         flint = load_flint()
-        value = self.c0 + sum((flint.arb(0, magnitude(c)) for c in self.c1), _arb(0))
-        for (j, k), c in zip(pairs(self.n), self.c2):
-            value += c / 2 + flint.arb(0, magnitude(c) / 2) if j == k else flint.arb(0, magnitude(c))
-        return value + flint.arb(0, self.rem)
+        return self.v + flint.arb(0, self.spread())
 
-    def at_corner(self, signs: Sequence[int]) -> Any:
-        """The affine part c0 + c1.u at the corner u = signs (each +-1)."""
-        return self.c0 + sum((s * c for s, c in zip(signs, self.c1)), _arb(0))
+    # ---------------------------------------------------------------- arithmetic
 
-    def nonlinear_size(self) -> Any:
-        """An upper bound of |f - (c0 + c1.u)| over the box: the quadratic part and the remainder."""
-        return self._quadratic_size() + self.rem
+    def _constant(self, c: Any) -> Taylor:
+        zero = self.r * 0
+        return Taylor(_ball(c), tuple(zero for _ in self.g), tuple(zero for _ in self.H), zero, self.h)
 
-    # ------------------------------------------------------------------ arithmetic
-
-    def __add__(self, other: Any) -> TaylorModel:
-        if not isinstance(other, TaylorModel):
-            return TaylorModel(self.n, self.c0 + other, self.c1, self.c2, self.rem)
-        return TaylorModel(
-            self.n, self.c0 + other.c0, [x + y for x, y in zip(self.c1, other.c1)], [x + y for x, y in zip(self.c2, other.c2)], self.rem + other.rem
+    def __add__(self, other: Any) -> Taylor:
+        if not isinstance(other, Taylor):
+            return Taylor(self.v + _ball(other), self.g, self.H, self.r, self.h)
+        return Taylor(
+            self.v + other.v,
+            tuple(a + b for a, b in zip(self.g, other.g)),
+            tuple(a + b for a, b in zip(self.H, other.H)),
+            self.r + other.r,
+            self.h,
         )
 
     __radd__ = __add__
 
-    def __neg__(self) -> TaylorModel:
-        return TaylorModel(self.n, -self.c0, [-x for x in self.c1], [-x for x in self.c2], self.rem)
+    def __neg__(self) -> Taylor:
+        return Taylor(-self.v, tuple(-a for a in self.g), tuple(-a for a in self.H), self.r, self.h)
 
-    def __sub__(self, other: Any) -> TaylorModel:
+    def __pos__(self) -> Taylor:
+        return self
+
+    def __sub__(self, other: Any) -> Taylor:
         return self.__add__(-other)
 
-    def __rsub__(self, other: Any) -> TaylorModel:
+    def __rsub__(self, other: Any) -> Taylor:
         return self.__neg__().__add__(other)
 
-    def _scaled(self, s: Any) -> TaylorModel:
-        return TaylorModel(self.n, self.c0 * s, [x * s for x in self.c1], [x * s for x in self.c2], self.rem * magnitude(s))
-
-    def __mul__(self, other: Any) -> TaylorModel:
-        if not isinstance(other, TaylorModel):
-            return self._scaled(other)
-        a0, a1, a2, b0, b1, b2 = self.c0, self.c1, self.c2, other.c0, other.c1, other.c2
-        c1 = [a0 * y + b0 * x for x, y in zip(a1, b1)]
-        c2 = []
-        for index, (j, k) in enumerate(pairs(self.n)):
-            cross = a1[j] * b1[k] + a1[k] * b1[j] if j != k else a1[j] * b1[j]
-            c2.append(a0 * b2[index] + b0 * a2[index] + cross)
-        la, lb, qa, qb = self._linear_size(), other._linear_size(), self._quadratic_size(), other._quadratic_size()
-        dropped = la * qb + qa * lb + qa * qb  # the terms of degree 3 and 4
-        pa, pb = magnitude(a0) + la + qa, magnitude(b0) + lb + qb
-        return TaylorModel(self.n, a0 * b0, c1, c2, dropped + self.rem * (pb + other.rem) + other.rem * pa)
+    def __mul__(self, other: Any) -> Taylor:
+        if not isinstance(other, Taylor):
+            c = _ball(other)
+            return Taylor(self.v * c, tuple(a * c for a in self.g), tuple(a * c for a in self.H), self.r * _magnitude(c), self.h)
+        f0, g0 = self.v, other.v
+        gradient = tuple(f0 * b + g0 * a for a, b in zip(self.g, other.g))
+        hessian = tuple(
+            f0 * hb + g0 * ha + self.g[i] * other.g[j] + self.g[j] * other.g[i] for (i, j), ha, hb in zip(_pairs(len(self.h)), self.H, other.H)
+        )
+        lf, qf, rf = self.lin(), self.quad(), self.r
+        lg, qg, rg = other.lin(), other.quad(), other.r
+        # the terms of order three and more of (P_f + e_f)(P_g + e_g)
+        rem = lf * qg + qf * lg + qf * qg + (_magnitude(f0) + lf + qf) * rg + (_magnitude(g0) + lg + qg) * rf + rf * rg
+        return Taylor(f0 * g0, gradient, hessian, rem, self.h)
 
     __rmul__ = __mul__
 
-    def __pow__(self, exponent: int) -> TaylorModel:
-        if not isinstance(exponent, int):
-            raise TypeError("Taylor models take integer powers only")
-        if exponent < 0:
-            return 1 / self**-exponent
-        out = TaylorModel.constant(self.n, 1)
-        base = self
-        while exponent:
-            if exponent & 1:
-                out = out * base
-            exponent >>= 1
-            if exponent:
-                base = base * base
-        return out
+    def _compose(self, p0: Any, p1: Any, p2: Any, third: Any) -> Taylor:
+        """phi(f) from phi, phi', phi'' at v and `third` >= sup |phi'''|/6 over the range of f."""
+        lin, qr = self.lin(), self.quad() + self.r
+        delta = lin + qr
+        gradient = tuple(p1 * a for a in self.g)
+        hessian = tuple(p1 * ha + p2 * self.g[i] * self.g[j] for (i, j), ha in zip(_pairs(len(self.h)), self.H))
+        rem = _magnitude(p1) * self.r + _magnitude(p2) * qr * (2 * lin + qr) / 2 + third * delta * delta * delta
+        return Taylor(p0, gradient, hessian, rem, self.h)
 
-    def _compose(self, g0: Any, g1: Any, g2: Any, third: Callable[[Any], Any]) -> TaylorModel:
-        """g(self) from g(a), g'(a), g''(a) at a = c0 and `third`, an enclosure of g''' over a ball (not finite: outside the domain)."""
+    def _range_magnitude(self) -> Any:
+        """The smallest |f| over the box (as an exact ball), or Undefined if the range meets 0."""
         flint = load_flint()
-        h = TaylorModel(self.n, _arb(0), self.c1, self.c2, self.rem)
-        spread = h.size()
-        g3 = third(self.c0 + flint.arb(0, spread))
-        if not g3.is_finite():
-            raise ValueError("a Taylor model leaves the domain of 1/x or sqrt(x)")
-        out: TaylorModel = h * g1 + (h * h) * (g2 / 2) + g0
-        out.rem += magnitude(g3) / 6 * spread**3
+        spread = self.spread()
+        lo, hi = flint.arb((self.v - spread).lower()), flint.arb((self.v + spread).upper())
+        if lo > 0:
+            return lo
+        if hi < 0:
+            return -hi
+        raise Undefined("the range of a denominator or radicand meets 0 on the box")
+
+    def inverse(self) -> Taylor:
+        m = self._range_magnitude()
+        i = 1 / self.v
+        return self._compose(i, -i * i, 2 * i * i * i, 1 / (m * m * m * m))
+
+    def __truediv__(self, other: Any) -> Taylor:
+        if not isinstance(other, Taylor):
+            return self.__mul__(1 / _ball(other))
+        return self.__mul__(other.inverse())
+
+    def __rtruediv__(self, other: Any) -> Taylor:
+        return self.inverse().__mul__(other)
+
+    def sqrt(self) -> Taylor:
+        m = self._range_magnitude()
+        if not self.v > 0:
+            raise Undefined("sqrt of a range holding negative values")
+        s = self.v.sqrt()
+        return self._compose(s, 1 / (2 * s), -1 / (4 * s * self.v), 1 / (16 * m * m * m.sqrt()))
+
+    def __pow__(self, k: int) -> Taylor:
+        if not isinstance(k, int):
+            return NotImplemented
+        if k < 0:
+            return (self ** (-k)).inverse()
+        if k == 0:
+            return self._constant(1)
+        out = self
+        for _ in range(k - 1):
+            out = out * self
         return out
 
-    def sqrt(self) -> TaylorModel:
-        a = self.c0
-        if not a > 0:
-            raise ValueError("the square root of a Taylor model that is not positive")
-        root = a.sqrt()
 
-        def third(x: Any) -> Any:
-            return 3 / (8 * x * x * x.sqrt()) if x > 0 else _arb("nan")
-
-        return self._compose(root, 1 / (2 * root), -1 / (4 * a * root), third)
-
-    def reciprocal(self) -> TaylorModel:
-        a = self.c0
-        if a.contains(0):
-            raise ValueError("the reciprocal of a Taylor model that may vanish")
-
-        def third(x: Any) -> Any:
-            return -6 / x**4 if not x.contains(0) else _arb("nan")
-
-        return self._compose(1 / a, -1 / (a * a), 2 / (a * a * a), third)
-
-    def __truediv__(self, other: Any) -> TaylorModel:
-        if isinstance(other, TaylorModel):
-            return self * other.reciprocal()
-        return self._scaled(1 / _arb(other))
-
-    def __rtruediv__(self, other: Any) -> TaylorModel:
-        return self.reciprocal().__mul__(other)
+def _ball(x: Any) -> Any:
+    flint = load_flint()
+    if isinstance(x, flint.arb):
+        return x
+    if isinstance(x, Fraction):
+        return exact_ball(x)
+    return flint.arb(x)
 
 
-def box_models(centres: Sequence[Any], radii: Sequence[Any]) -> list[TaylorModel]:
-    """The coordinates of the box c + r u as Taylor models."""
-    n = len(centres)
-    return [TaylorModel.variable(n, j, c, r) for j, (c, r) in enumerate(zip(centres, radii))]
-
-
-class Gradient:
-    """A value and its partial derivatives with respect to chosen inputs (forward mode)."""
-
-    __slots__ = ("value", "partials")
-
-    def __init__(self, value: Any, partials: list[Any]) -> None:
-        self.value, self.partials = value, partials
-
-    @classmethod
-    def seed(cls, value: Any, index: int | None, count: int) -> Gradient:
-        """An input: its own derivative is 1 in position `index` (None: a parameter, all derivatives 0)."""
-        return cls(value, [1 if i == index else 0 for i in range(count)])
-
-    def __add__(self, other: Any) -> Gradient:
-        if not isinstance(other, Gradient):
-            return Gradient(self.value + other, self.partials)
-        return Gradient(self.value + other.value, [x + y for x, y in zip(self.partials, other.partials)])
-
-    __radd__ = __add__
-
-    def __neg__(self) -> Gradient:
-        return Gradient(-self.value, [-x for x in self.partials])
-
-    def __sub__(self, other: Any) -> Gradient:
-        return self.__add__(-other)
-
-    def __rsub__(self, other: Any) -> Gradient:
-        return self.__neg__().__add__(other)
-
-    def __mul__(self, other: Any) -> Gradient:
-        if not isinstance(other, Gradient):
-            return Gradient(self.value * other, [x * other for x in self.partials])
-        return Gradient(self.value * other.value, [x * other.value + self.value * y for x, y in zip(self.partials, other.partials)])
-
-    __rmul__ = __mul__
-
-    def __truediv__(self, other: Any) -> Gradient:
-        if not isinstance(other, Gradient):
-            return self.__mul__(1 / other)
-        inverse = 1 / other.value
-        quotient = self.value * inverse
-        return Gradient(quotient, [(x - quotient * y) * inverse for x, y in zip(self.partials, other.partials)])
-
-    def __rtruediv__(self, other: Any) -> Gradient:
-        inverse = 1 / self.value
-        quotient = other * inverse
-        return Gradient(quotient, [-(quotient * inverse) * x for x in self.partials])
-
-    def __pow__(self, exponent: int) -> Gradient:
-        if not isinstance(exponent, int):
-            raise TypeError("gradients take integer powers only")
-        if exponent == 0:
-            return Gradient(self.value * 0 + 1, [x * 0 for x in self.partials])
-        if exponent < 0:
-            return 1 / self**-exponent
-        lower = self.value ** (exponent - 1)
-        return Gradient(lower * self.value, [exponent * lower * x for x in self.partials])
-
-    def sqrt(self) -> Gradient:
-        root = self.value.sqrt()
-        half = 1 / (2 * root)
-        return Gradient(root, [x * half for x in self.partials])
+def variables(centre: Sequence[Fraction], half_widths: Sequence[Fraction]) -> list[Any]:
+    """The coordinates of the box c + [-h, h] as Taylor models over its free coordinates; a coordinate of
+    width 0 is an exact ball (the box is a face, an edge or a point there)."""
+    flint = load_flint()
+    free = [k for k, hk in enumerate(half_widths) if hk]
+    h = tuple(exact_ball(half_widths[k]) for k in free)
+    zero, one = flint.arb(0), flint.arb(1)
+    n = len(free)
+    hessian = tuple(zero for _ in _pairs(n))
+    out: list[Any] = []
+    for k, c in enumerate(centre):
+        if k in free:
+            i = free.index(k)
+            out.append(Taylor(exact_ball(c), tuple(one if j == i else zero for j in range(n)), hessian, zero, h))
+        else:
+            out.append(exact_ball(c))
+    return out

@@ -3,13 +3,13 @@
 The cube is [p_min, p_max]^3 = eps [a, b]^3, eps = 1 - mu: for Proposition 1 the vertices Q-, Q+ of the Q-axis
 technique (16); for the Corollary Q- at the lower joint limit of (36b) and Q*+ with p(Q*+) = rho(Q+) - 1.
 A point is pi = a + t (b - a), t in [0, 1]^3, and the bounds hold there iff the two generated matrices
-`lower_matrix` (Q Q^T - mu^2 W^2, the factors <= 1/mu) and `upper_matrix` (W^2 - mu^2 Q Q^T, the factors
+`lower_matrix` (K - mu^2 W^2, the factors <= 1/mu) and `upper_matrix` (W^2 - mu^2 K, the factors
 >= mu) are positive semidefinite (claim certificate-congruence; both divided by eps, claim
 certificate-scaling). Boxes of (mu, t) are closed, for each matrix, by one of these tests:
 
-* corner: a second-order Taylor model A(c + r u) = A0 + sum A_j u_j + N(u) of the matrix over the box;
-  lambda_min of the affine part is concave in u, so its minimum is at one of the 16 corners u = +-1, and
-  A0 + sum +-A_j - |N| I > 0 at every corner (Sylvester's criterion on the ball matrix) proves A > 0.
+* corner: the second-order Taylor-model bound of `definite.taylor_definite`: A(c + d) = A(c) + sum G_k d_k + E(d);
+  lambda_min of the affine part is concave in d, so its minimum is at one of the 16 corners of the box, and
+  A(c) + sum G_k d_k - ||E||_F I > 0 at every corner (Sylvester's criterion on the ball matrix) proves A > 0.
 * schur1, schur2: the same on the Schur complement S = K - C^T N^-1 C in the symmetric basis
   (1,1,1)/sqrt3, (1,-1,0)/sqrt2, (1,1,-2)/sqrt6 (congruence: A >= 0 iff N > 0 and S >= 0), K the diagonal
   direction (schur1) or the plane across it (schur2). Near the vertices one eigenvalue (Q+; Q- for mu > 1/2)
@@ -33,7 +33,6 @@ import importlib
 import math
 from collections.abc import Callable, Sequence
 from fractions import Fraction
-from itertools import product
 from types import ModuleType
 from typing import Any
 
@@ -41,17 +40,23 @@ import numpy as np
 
 from ..errors import InputError
 from ..validate import callback, exact, integer, one_of
-from .balls import ball, bounds, load_flint
-from .leaves import Box, CertificateError, Search, box_from_json, box_json, branch_and_bound, show, uncovered
-from .taylor import Gradient, TaylorModel, box_models, pairs
+from .balls import ball, bounds, exact_ball, load_flint, precision
+from .boxes import Box
+from .definite import PREC, taylor_definite
+from .gradient import Gradient
+from .leaves import CertificateError, Search, box_from_json, branch_and_bound, show, uncovered
+from .logic import Outcome
+from .matrices import generated as enclosures
+from .matrices import gram_cartesian, taylor_model
+from .spectra import largest_lower, largest_upper, smallest_lower, smallest_upper
+from .taylor import Taylor, variables
 
 KINDS = ("prop1", "corollary")
 SIDES = ("lower", "upper")
 DOMAIN = (Fraction(1, 1000), Fraction(999999, 1000000))
-"""The certified range of mu (both propositions): the stated domain of the recorded certificates."""
+"""The certified range of mu (all three propositions): the stated domain of the recorded certificates."""
 MAX_DEPTH = 40  # bisections below a cell before a box is left undecided
 MAX_DEPTH_LIMIT = 200
-PREC = 53  # bits: the enclosures are rigorous at any precision, only their tightness depends on it
 HALF = Fraction(1, 2)
 STATEMENT = {
     "prop1": "the transmission factors lie in [mu, 1/mu] throughout the cube with vertices Q+, Q- of the Q-axis technique",
@@ -65,6 +70,7 @@ TESTS = {
     "vertex2": "expansion from the vertex the box holds: dS/dt of the plane Schur complement, 2x2, semidefinite with the sign that makes S grow",
 }
 SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover t_x <= t_y <= t_z"
+FAILURES = (ArithmeticError, ValueError)  # Undefined, ZeroDivisionError, a series denominator holding 0: the test fails
 
 
 def _generated() -> ModuleType:
@@ -78,15 +84,11 @@ def _generated() -> ModuleType:
 def _sign_on(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: int = 8) -> int:
     """+1 or -1 if f has that sign throughout [lo, hi] (certified), 0 if not shown: on each piece of a bisection
     (at most `depth` deep) by its range, or by a certified monotonic f and the sign at the end nearer its zero, at 256 bits."""
-    flint = load_flint()
-    old = flint.ctx.prec
-    flint.ctx.prec = 256
-    try:
-        return _sign_by_pieces(f, lo, hi, depth)
-    except ValueError:
-        return 0
-    finally:
-        flint.ctx.prec = old
+    with precision(256):
+        try:
+            return _sign_by_pieces(f, lo, hi, depth)
+        except FAILURES:
+            return 0
 
 
 def _sign_by_pieces(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: int) -> int:
@@ -99,7 +101,7 @@ def _sign_by_pieces(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: 
         return -1
     slope = f(flint.arb_series([x, 1], prec=2)).coeffs()[1]
     if slope > 0 or slope < 0:
-        first, last = f(ball(lo, lo)), f(ball(hi, hi))
+        first, last = f(exact_ball(lo)), f(exact_ball(hi))
         rising = bool(slope > 0)
         if (first if rising else last) > 0:
             return 1
@@ -113,16 +115,17 @@ def _sign_by_pieces(f: Callable[[Any], Any], lo: Fraction, hi: Fraction, depth: 
 
 
 def branch(kind: str, mu: tuple[Fraction, Fraction]) -> str | None:
-    """The formula of the cube's ends on the mu interval, or None where none is valid (Proposition 1 across 1/2).
+    """The cube of `kind` on the mu interval (a key of derivations.enclosures.strategy_cubes, or "sliver"), or None
+    where no formula holds throughout (Proposition 1 across 1/2).
 
-    prop1: below_half (chi2 = 1 - mu) or above_half (chi2 = (1/mu - 1)/2). corollary: q_bound or r_bound where
-    Q- bound - R- bound has a certified sign, else sliver (the hull of both lower ends).
+    prop1: prop1_lower (chi2 = 1 - mu) or prop1_upper (chi2 = (1/mu - 1)/2). corollary: corollary_q or corollary_r where
+    Q- bound - R- bound (mu_star_equation) has a certified sign, else sliver (the hull of both lower ends).
     """
     lo, hi = mu
     if kind == "prop1":
-        return "below_half" if hi <= HALF else "above_half" if lo >= HALF else None
-    sign = _sign_on(_generated().lower_limit_difference, lo, hi)
-    return "q_bound" if sign > 0 else "r_bound" if sign < 0 else "sliver"
+        return "prop1_lower" if hi <= HALF else "prop1_upper" if lo >= HALF else None
+    sign = _sign_on(enclosures().mu_star_equation, lo, hi)
+    return "corollary_q" if sign > 0 else "corollary_r" if sign < 0 else "sliver"
 
 
 STAR_BITS = 60  # the thin cell around mu*: its certified enclosure widened to multiples of 2^-60
@@ -149,25 +152,26 @@ def cells(kind: str, mu_range: tuple[Fraction, Fraction]) -> list[tuple[Fraction
 # --------------------------------------------------------------------------- the matrices on a box
 
 
-def _cube_ends(kind: str, name: str, mu: Any, mu_interval: tuple[Fraction, Fraction]) -> tuple[Any, Any]:
+def _cube_ends(name: str, mu: Any, mu_interval: tuple[Fraction, Fraction]) -> tuple[Any, Any]:
     gen = _generated()
     if name == "sliver":  # the thin cell around mu*: the lower end is the hull of its two formulas, a constant ball
         x = ball(*mu_interval)
-        a = gen.corollary_cube_q_bound(x)[0].union(gen.corollary_cube_r_bound(x)[0])
-        return a, gen.corollary_cube_q_bound(mu)[1]
-    ends: tuple[Any, Any] = getattr(gen, f"{kind}_cube_{name}")(mu)
+        a = gen.corollary_q_scaled_cube(x)[0].union(gen.corollary_r_scaled_cube(x)[0])
+        return a, gen.corollary_q_scaled_cube(mu)[1]
+    ends: tuple[Any, Any] = getattr(gen, f"{name}_scaled_cube")(mu)
     return ends
 
 
-def _matrix(kind: str, name: str, side: str, box: Box, inputs: Sequence[Any]) -> list[Any]:
-    """The entries (row by row) of the side's matrix for the inputs (mu, tx, ty, tz): balls, models or gradients."""
-    a, b = _cube_ends(kind, name, inputs[0], box[0])
+def _matrix(name: str, side: str, box: Box, inputs: Sequence[Any]) -> list[Any]:
+    """The entries (row by row) of the side's matrix for the inputs (mu, tx, ty, tz): balls, Taylor models or gradients."""
+    a, b = _cube_ends(name, inputs[0], box.bounds[0])
     rows = getattr(_generated(), f"{side}_matrix")(inputs[0], a, b, *inputs[1:])
     return [e for row in rows for e in row]
 
 
-def _models(box: Box) -> list[TaylorModel]:
-    return box_models([ball(c, c) for c in (Fraction(lo + hi) / 2 for lo, hi in box)], [ball(r, r) for r in (Fraction(hi - lo) / 2 for lo, hi in box)])
+def _rows(entries: Sequence[Any]) -> tuple[tuple[Any, ...], ...]:
+    k = math.isqrt(len(entries))
+    return tuple(tuple(entries[i * k : (i + 1) * k]) for i in range(k))
 
 
 def _basis() -> list[list[Any]]:
@@ -187,7 +191,7 @@ def _congruent(entries: Sequence[Any]) -> list[list[Any]]:
 
 def _schur(entries: Sequence[Any], k: int) -> tuple[list[Any], list[Any]]:
     """(S row by row, quantities whose positivity makes N > 0) for the critical block of dimension k (1: the
-    diagonal direction, 2: the plane across it) in the symmetric basis."""
+    diagonal direction, 2: the plane across it) in the symmetric basis: A >= 0 iff N > 0 and S >= 0."""
     b = _congruent(entries)
     if k == 1:
         n11, n12, n22 = b[1][1], b[1][2], b[2][2]
@@ -201,23 +205,11 @@ def _schur(entries: Sequence[Any], k: int) -> tuple[list[Any], list[Any]]:
 # --------------------------------------------------------------------------- the tests
 
 
-def _positive_definite(m: list[list[Any]]) -> bool:
-    """Sylvester's criterion on a symmetric ball matrix of size 1 to 3: every matrix of the ball is positive definite."""
-    if not m[0][0] > 0:
-        return False
-    if len(m) == 1:
-        return True
-    d2 = m[0][0] * m[1][1] - m[0][1] * m[1][0]
-    if not d2 > 0:
-        return False
-    if len(m) == 2:
-        return True
-    d3 = (
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    )
-    return bool(d3 > 0)
+def _enclosure(x: Any) -> Any:
+    """A ball containing x over the box: x itself (a ball), its Taylor model's range, or a constant."""
+    if isinstance(x, Taylor):
+        return x.enclosure()
+    return x if isinstance(x, load_flint().arb) else load_flint().arb(x)
 
 
 def _semidefinite(g: Sequence[Any]) -> bool:
@@ -235,46 +227,9 @@ def _semidefinite(g: Sequence[Any]) -> bool:
     return bool(smallest - spread >= 0)
 
 
-def _norm_bound(sizes: Sequence[Any], k: int) -> Any:
-    """An upper bound of the spectral norm of a symmetric matrix whose entries are bounded by `sizes`: the smaller of
-    the Frobenius norm and the largest row sum."""
-    flint = load_flint()
-    frobenius = sum((s * s for s in sizes), flint.arb(0)).sqrt()
-    row = max((sum(sizes[i * k : (i + 1) * k], flint.arb(0)) for i in range(k)), key=lambda x: x.upper())
-    return frobenius if frobenius.upper() < row.upper() else row
-
-
-def _corner(models: Sequence[TaylorModel], k: int) -> bool | None:
-    """True if the k x k matrix of models is positive definite on the box; False if its affine part is not even at some
-    corner (the box is too wide in the linear terms); None if only the rest spoils it (too wide in the quadratic ones)."""
-    rest = _norm_bound([m.nonlinear_size() for m in models], k)
-    linear_fails = False
-    for signs in product((-1, 1), repeat=models[0].n):
-        corner = [m.at_corner(signs) for m in models]
-        if not _positive_definite([[corner[i * k + j] - (rest if i == j else 0) for j in range(k)] for i in range(k)]):
-            linear_fails = linear_fails or not _positive_definite([[corner[i * k + j] for j in range(k)] for i in range(k)])
-            return False if linear_fails else None
-    return True
-
-
-def _weights(models: Sequence[TaylorModel], linear: bool) -> list[float]:
-    """How much each variable spoils the test: its linear coefficients, or its share of the quadratic ones."""
-    n = models[0].n
-    out = [0.0] * n
-    for m in models:
-        for j in range(n):
-            if linear:
-                w = float(abs(m.c1[j]).upper())
-            else:
-                w = sum(float(abs(c).upper()) * (1.0 if p == q else 0.5) for (p, q), c in zip(pairs(n), m.c2) if j in (p, q))
-            out[j] = max(out[j], w)
-    top = max(out) or 1.0
-    return [w / top for w in out]
-
-
 def vertex_of(box: Box) -> int | None:
     """0 if the box holds t = (0, 0, 0) (Q-), 1 if t = (1, 1, 1) (Q+, or Q*+), else None."""
-    t = box[1:]
+    t = box.bounds[1:]
     if all(lo == 0 for lo, _ in t):
         return 0
     if all(hi == 1 for _, hi in t):
@@ -282,110 +237,125 @@ def vertex_of(box: Box) -> int | None:
     return None
 
 
-def _vertex(kind: str, name: str, side: str, box: Box, k: int) -> bool:
+def _vertex(name: str, side: str, box: Box, k: int) -> bool:
     """The expansion from the vertex the box holds, for the critical block of dimension k."""
     v = vertex_of(box)
     if v is None:
         return False
-    models = _models(box)
-    inputs = [Gradient.seed(models[0], None, 3)] + [Gradient.seed(models[i], i - 1, 3) for i in (1, 2, 3)]
-    s, positive = _schur(_matrix(kind, name, side, box, inputs), k)
-    if not all(x.value.range() > 0 for x in positive):
+    x = variables(box.centre(), box.half_widths())
+    inputs = [Gradient.seed(x[0], None, 3)] + [Gradient.seed(x[i], i - 1, 3) for i in (1, 2, 3)]
+    s, positive = _schur(_matrix(name, side, box, inputs), k)
+    if not all(_enclosure(n.value) > 0 for n in positive):
         return False
     sign = 1 if v == 0 else -1
-    for i in range(3):
-        g = [sign * (e.partials[i].range() if isinstance(e.partials[i], TaylorModel) else load_flint().arb(e.partials[i])) for e in s]
-        if not _semidefinite(g):
-            return False
-    return True
+    return all(_semidefinite([sign * _enclosure(e.partials[i]) for e in s]) for i in range(3))
 
 
-def _strict(kind: str, name: str, side: str, box: Box, test: str) -> bool | None:
-    """The corner test on the matrix (test 'corner') or on a Schur complement ('schur1', 'schur2')."""
-    entries = _matrix(kind, name, side, box, _models(box))
-    if test == "corner":
-        return _corner(entries, 3)
-    k = int(test[-1])
-    s, positive = _schur(entries, k)
-    if not all(x.range() > 0 for x in positive):
-        return False
-    return _corner(s, k)
+def _schur_corner(name: str, side: str, box: Box, k: int) -> Outcome:
+    """The corner test on the Schur complement, N > 0 shown by ball arithmetic over the box."""
+    _, positive = _schur(_matrix(name, side, box, box.balls()), k)
+    if not all(n > 0 for n in positive):
+        return Outcome.UNDECIDED
+    return taylor_definite(lambda x: _rows(_schur(_matrix(name, side, box, x), k)[0]), box, 0)
 
 
-def run_test(kind: str, name: str, side: str, box: Box, test: str) -> bool:
+def run_test(name: str, side: str, box: Box, test: str) -> bool:
     """Does the named test prove the side's matrix positive semidefinite on the box? (Errors of the arithmetic,
     a model leaving the domain of sqrt or 1/x, count as failure.)"""
     try:
         if test.startswith("vertex"):
-            return _vertex(kind, name, side, box, int(test[-1]))
-        return _strict(kind, name, side, box, test) is True
-    except (ValueError, ZeroDivisionError):
+            return _vertex(name, side, box, int(test[-1]))
+        if test == "corner":
+            return taylor_definite(lambda x: _rows(_matrix(name, side, box, x)), box, 0) is Outcome.PROVED
+        return _schur_corner(name, side, box, int(test[-1])) is Outcome.PROVED
+    except FAILURES:
         return False
 
 
-def _critical_block(kind: str, name: str, side: str, box: Box, at_vertex: int | None) -> int:
+def _critical_block(name: str, side: str, box: Box, at_vertex: int | None) -> int:
     """1 if the diagonal direction carries the smallest eigenvalue at the box centre (or at its vertex), else 2."""
-    flint = load_flint()
-    centre = [Fraction(lo + hi) / 2 for lo, hi in box]
+    centre = list(box.centre())
     if at_vertex is not None:
         centre[1:] = [Fraction(at_vertex)] * 3
-    b = _congruent(_matrix(kind, name, side, box, [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in centre]))
+    b = _congruent(_matrix(name, side, box, [exact_ball(c) for c in centre]))
     return 1 if float(b[0][0].mid()) < float((b[1][1] + b[2][2]).mid()) / 2 else 2
 
 
-def _close_side(kind: str, name: str, side: str, box: Box) -> tuple[str | None, list[float]]:
-    """The first test that closes the side on the box, or None and the weights of the variables for the split."""
+def _weights(name: str, side: str, box: Box) -> list[float]:
+    """How much each variable spoils the corner test: the linear terms of the model times the half-widths."""
     try:
-        models = _matrix(kind, name, side, box, _models(box))
-        outcome = _corner(models, 3)
-        if outcome:
-            return "corner", []
-        weights = _weights(models, outcome is False)
-    except (ValueError, ZeroDivisionError):
-        weights = [4.0 * float(box[0][1] - box[0][0])] + [float(hi - lo) for lo, hi in box[1:]]
-        return None, weights
+        with precision(PREC):
+            model = taylor_model(lambda x: _rows(_matrix(name, side, box, x)), box)
+    except FAILURES:
+        return [4.0 * float(box.width(0))] + [float(box.width(k)) for k in (1, 2, 3)]
+    h = box.half_widths()
+    out = [0.0] * box.dimension
+    for k, slope in model.slopes.items():
+        out[k] = float(h[k]) * max(float(abs(e).upper()) for row in slope for e in row)
+    top = max(out) or 1.0
+    return [w / top for w in out]
+
+
+def _close_side(name: str, side: str, box: Box) -> tuple[str | None, list[float]]:
+    """The first test that closes the side on the box, or None and the weights of the variables for the split."""
+    if run_test(name, side, box, "corner"):
+        return "corner", []
     v = vertex_of(box)
-    k = _critical_block(kind, name, side, box, v)
+    try:
+        k = _critical_block(name, side, box, v)
+    except FAILURES:
+        return None, _weights(name, side, box)
     test = f"vertex{k}" if v is not None else f"schur{k}"
-    if run_test(kind, name, side, box, test):
+    if run_test(name, side, box, test):
         return test, []
-    return None, weights
+    return None, _weights(name, side, box)
 
 
 def _fundamental(box: Box) -> bool:
     """Does the box meet the interior of t_x <= t_y <= t_z?"""
-    (x0, x1), (y0, y1), (z0, z1) = box[1:]
+    (x0, x1), (y0, y1), (z0, z1) = box.bounds[1:]
     return x0 < y1 and y0 < z1 and x0 < z1
 
 
+def _factor(side: str, gram: list[list[Any]]) -> tuple[Fraction, Fraction]:
+    """An enclosure of the transmission factor that breaks the side's bound: the largest, lambda_min(M)^(-1/2) (lower side),
+    or the smallest, lambda_max(M)^(-1/2) (upper side)."""
+    low, high = (smallest_lower(gram), smallest_upper(gram)) if side == "lower" else (largest_lower(gram), largest_upper(gram))
+    return bounds(1 / high.upper().sqrt())[0], bounds(1 / low.lower().sqrt())[1]
+
+
 def _refute(kind: str, box: Box) -> dict[str, Any] | None:
-    """A counterexample at the box centre: a vector x with x^T A x < 0 certified for one side's matrix A, or None."""
+    """A counterexample at the box centre (mu, t), exact: a vector x with x^T A x < 0 certified for one side's matrix A,
+    and an enclosure of the transmission factor that leaves [mu, 1/mu] there; or None."""
     flint = load_flint()
-    name = branch(kind, box[0])
+    name = branch(kind, box.bounds[0])
     if name is None:
         return None
-    centre = [Fraction(lo + hi) / 2 for lo, hi in box]
-    point = [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in centre]
+    centre = box.centre()
+    point = [exact_ball(c) for c in centre]
     for side in SIDES:
         try:
-            entries = _matrix(kind, name, side, ((centre[0], centre[0]),) + box[1:], point)
-        except (ValueError, ZeroDivisionError):
+            entries = _matrix(name, side, Box(((centre[0], centre[0]),) + box.bounds[1:]), point)
+        except FAILURES:
             continue
-        mid = np.array([[float(entries[3 * i + j].mid()) for j in range(3)] for i in range(3)])
-        values, vectors = np.linalg.eigh(mid)
+        values, vectors = np.linalg.eigh(np.array([[float(entries[3 * i + j].mid()) for j in range(3)] for i in range(3)]))
         if values[0] >= 0:
             continue
         x = [Fraction(float(c)).limit_denominator(2**20) for c in vectors[:, 0]]
-        xa = [flint.arb(flint.fmpq(c.numerator, c.denominator)) for c in x]
+        xa = [exact_ball(c) for c in x]
         quadratic = sum((xa[i] * entries[3 * i + j] * xa[j] for i in range(3) for j in range(3)), flint.arb(0))
-        if quadratic < 0:
-            return {
-                "point": [str(c) for c in centre],
-                "side": side,
-                "violates": "some transmission factor exceeds 1/mu" if side == "lower" else "some transmission factor is below mu",
-                "vector": [str(c) for c in x],
-                "x^T A x": [str(v) for v in bounds(quadratic)],
-            }
+        if not quadratic < 0:
+            continue
+        a, b = _cube_ends(name, point[0], (centre[0], centre[0]))
+        p = [(1 - point[0]) * (a + t * (b - a)) for t in point[1:]]
+        lo, hi = _factor(side, [list(row) for row in gram_cartesian(p)])
+        return {
+            "point": [str(c) for c in centre],
+            "side": side,
+            "factor": [str(lo), str(hi)],
+            "bound": str(1 / centre[0] if side == "lower" else centre[0]),
+            "vector": [str(c) for c in x],
+        }
     return None
 
 
@@ -393,12 +363,12 @@ def _refute(kind: str, box: Box) -> dict[str, Any] | None:
 
 
 def _close(kind: str, box: Box) -> tuple[str | None, list[float]]:
-    name = branch(kind, box[0])
+    name = branch(kind, box.bounds[0])
     if name is None:
         raise AssertionError("a cell across mu = 1/2")
     names, weights = [], [0.0] * 4
     for side in SIDES:
-        test, w = _close_side(kind, name, side, box)
+        test, w = _close_side(name, side, box)
         if test is None:
             weights = [x + y for x, y in zip(weights, w)]
         names.append(test)
@@ -416,6 +386,9 @@ def _range(mu_range: Any) -> tuple[Fraction, Fraction]:
     return lo, hi
 
 
+UNIT = (Fraction(0), Fraction(1))
+
+
 def certify_transmission(
     kind: str,
     mu_range: tuple[Fraction, Fraction] = DOMAIN,
@@ -428,15 +401,9 @@ def certify_transmission(
     lo, hi = _range(mu_range)
     max_depth = integer("max_depth", max_depth, 0, MAX_DEPTH_LIMIT)
     progress = callback("progress", progress)
-    flint = load_flint()
-    old = flint.ctx.prec
-    flint.ctx.prec = PREC
-    try:
-        unit = (Fraction(0), Fraction(1))
-        roots = [((a, b), unit, unit, unit) for a, b in cells(kind, (lo, hi))]
+    with precision(PREC):
+        roots = [Box(((a, b), UNIT, UNIT, UNIT)) for a, b in cells(kind, (lo, hi))]
         return branch_and_bound(roots, lambda box: _close(kind, box), _fundamental, max_depth, lambda box: _refute(kind, box), progress)
-    finally:
-        flint.ctx.prec = old
 
 
 def record(kind: str, mu_range: tuple[Fraction, Fraction], max_depth: int, search: Search) -> dict[str, Any]:
@@ -446,32 +413,32 @@ def record(kind: str, mu_range: tuple[Fraction, Fraction], max_depth: int, searc
         "mu_range": [str(v) for v in mu_range],
         "box": "mu, then t in [0, 1]^3: the point (1 - mu)(a + t (b - a)) of the cube (1 - mu)[a, b]^3",
         "symmetry": SYMMETRY,
-        "tests": {"lower/upper": "the test that proved Q Q^T - mu^2 W^2 >= 0 (factors <= 1/mu) / W^2 - mu^2 Q Q^T >= 0 (factors >= mu)", **TESTS},
+        "tests": {"lower/upper": "the test that proved K - mu^2 W^2 >= 0 (factors <= 1/mu) / W^2 - mu^2 K >= 0 (factors >= mu)", **TESTS},
         "max_depth": max_depth,
         "boxes_processed": search.processed,
         "depth": search.deepest,
         "certified": len(search.leaves),
         "by_test": search.tally(),
-        "undecided": [box_json(b) for b in search.undecided],
+        "undecided": [b.as_strings() for b in search.undecided],
         "refuted": search.refuted,
         "holds": not search.undecided and not search.refuted,
-        "leaves": [box_json(b) for b, _ in search.leaves],
+        "leaves": [b.as_strings() for b, _ in search.leaves],
         "closed_by": [t for _, t in search.leaves],
     }
 
 
 def check_leaf(kind: str, box: Box, tests: str) -> str | None:
     """None if the named tests prove the leaf, else what fails."""
-    name = branch(kind, box[0])
+    name = branch(kind, box.bounds[0])
     if name is None:
         return "its mu interval crosses 1/2, where the cube's formula changes"
-    if any(lo < 0 or hi > 1 for lo, hi in box[1:]):
+    if any(lo < 0 or hi > 1 for lo, hi in box.bounds[1:]):
         return "its t box leaves [0, 1]^3"
     parts = tests.split("/")
     if len(parts) != 2 or any(p not in TESTS for p in parts):
         raise CertificateError(f"unknown tests {tests!r} (expected lower/upper, each one of {', '.join(TESTS)})")
     for side, test in zip(SIDES, parts):
-        if not run_test(kind, name, side, box, test):
+        if not run_test(name, side, box, test):
             return f"test {test} fails for the {side} matrix"
     return None
 
@@ -486,10 +453,7 @@ def check(kind: str, section: dict[str, Any]) -> str | None:
         raise CertificateError(f"{kind}: missing or malformed mu_range, leaves or closed_by ({exc})") from None
     if not isinstance(leaves, list) or not isinstance(tests, list) or len(leaves) != len(tests):
         raise CertificateError(f"{kind}: leaves and closed_by must be lists of the same length")
-    flint = load_flint()
-    old = flint.ctx.prec
-    flint.ctx.prec = PREC
-    try:
+    with precision(PREC):
         boxes = []
         for i, (data, test) in enumerate(zip(leaves, tests)):
             box = box_from_json(data, 4, f"{kind} leaf {i}")
@@ -499,10 +463,5 @@ def check(kind: str, section: dict[str, Any]) -> str | None:
             if failure is not None:
                 return f"{kind} leaf {i} {show(box)}: {failure}"
             boxes.append(box)
-        unit = (Fraction(0), Fraction(1))
-        missing = uncovered(boxes, ((lo, hi), unit, unit, unit), _fundamental)
-        if missing is not None:
-            return f"{kind}: no leaf covers {show(missing)}"
-        return None
-    finally:
-        flint.ctx.prec = old
+        missing = uncovered(boxes, Box(((lo, hi), UNIT, UNIT, UNIT)), _fundamental)
+        return None if missing is None else f"{kind}: no leaf covers {show(missing)}"
