@@ -47,6 +47,7 @@ from .transmission import DOMAIN, FAILURES, HALF, _range
 
 MAX_DEPTH = 90  # the corners' box is [-1, 1]^3 and the cubes shrink like 1 - mu
 MAX_DEPTH_LIMIT = 300
+MU_WEIGHT = 2  # a mu width counts twice its share of the distance to 0 or 1 when the split is chosen (fewest leaves)
 STATEMENT = (
     "among the cubes with faces parallel to the coordinate planes inside W_rho(Q+, Q-), the largest is [p(Q-), rho(Q+) - 1]^3, "
     "with vertices Q- and Q*+ (p(Q*+) = rho(Q+) - 1, between Q- and Q+), and it is the only one of its size"
@@ -150,7 +151,7 @@ def _close(box: Box) -> tuple[str | None, list[float]]:
         return test, []
     lo, hi = box.bounds[0]
     scale = min(lo, 1 - hi)  # mu moves the cube by about its own distance to 0 or 1
-    return None, [4 * float((hi - lo) / scale)] + [float(b - a) / float(1 - hi) for a, b in box.bounds[1:]]
+    return None, [MU_WEIGHT * float((hi - lo) / scale)] + [float(b - a) / float(1 - hi) for a, b in box.bounds[1:]]
 
 
 def _sorted(box: Box) -> bool:
@@ -160,11 +161,9 @@ def _sorted(box: Box) -> bool:
 
 
 def cells(mu_range: tuple[Fraction, Fraction]) -> list[tuple[Fraction, Fraction]]:
-    """The mu range cut at 1/2 and at dyadic points, geometric towards 0 and 1 (ball arithmetic in mu needs widths
-    of the order of the distance to the ends)."""
+    """The mu range cut at 1/2, where W_rho's lower limit changes formula."""
     lo, hi = mu_range
-    cuts = {Fraction(1, 2**k) for k in range(1, 64)} | {1 - Fraction(1, 2**k) for k in range(2, 64)} | {Fraction(k, 8) for k in range(1, 8)}
-    ordered = [lo, *sorted(c for c in cuts if lo < c < hi), hi]
+    ordered = sorted({lo, hi} | ({HALF} if lo < HALF < hi else set()))
     return list(zip(ordered, ordered[1:]))
 
 
