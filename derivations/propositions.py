@@ -16,7 +16,7 @@ A cube is [p_min, p_max]^3 = eps [a, b]^3; a point of it is pi = a + t (b - a), 
 (p_min, p_max) are those of derivations.enclosures.strategy_cubes (Proposition 1 on either side of mu = 1/2,
 where chi2 of (16) changes branch; the Corollary with rho_min the Q- or the R- bound of (36b)); here they are
 divided by eps without cancellation, each checked against its unscaled form. Proposition 2 uses the
-inverse kinematics (3) in the form rho_x(p_x, p_y^2 + p_z^2), and W_rho's limits in terms of the cube ends.
+inverse kinematics (3) in the form rho_x(p_x, 1 - p_y^2 - p_z^2), and W_rho's limits in terms of the cube ends.
 The functions are printed for python-flint arb (exact constants), for the runtime's certificates.
 """
 
@@ -111,14 +111,14 @@ def cube_ends() -> dict[str, tuple[sp.Expr, sp.Expr]]:
     }
 
 
-q = sp.Symbol("q", nonnegative=True)  # p_y^2 + p_z^2
+w2 = sp.Symbol("w2", nonnegative=True)  # (rho_x - p_x)^2 = 1 - p_y^2 - p_z^2, enclosures.axial_squares_from_point
 
 
 @cache
 def joint_value() -> sp.Expr:
-    """rho_x of eq. (3), branch s = +1, L = 1, in terms of p_x and q = p_y^2 + p_z^2."""
+    """rho_x of eq. (3), branch s = +1, L = 1, in terms of p_x and w2 = 1 - p_y^2 - p_z^2."""
     rho_x = kinematics.inverse_kinematics()[0].subs(dict.fromkeys(kinematics.S, 1)).subs(L, 1)
-    return sp.simplify(rho_x.subs(P[1], sp.sqrt(q - P[2] ** 2)))
+    return sp.simplify(rho_x.subs(P[1], sp.sqrt(1 - w2 - P[2] ** 2)))
 
 
 # --------------------------------------------------------------------------- claims
@@ -147,7 +147,7 @@ def _congruence_claim() -> Claim:
         SECTION,
         "W M W = K with W = diag(rho_i - p_i), K the bars' Gram matrix: the bounds [mu, 1/mu] as two division-free matrix inequalities",
         "transmission factors in [mu, 1/mu] iff the eigenvalues of M = J^-1 J^-T lie in [mu^2, mu^-2] (Section 4.3)",
-        f"K = {sp.sstr(k)}",
+        k,
         holds=congruent and unit_diagonal,
         method="symbolic",
         evidence=(
@@ -223,12 +223,12 @@ def _largest_cube_claim() -> Claim:
     rows, ok = [], True
     for name, chi2 in (("prop1_lower", 1 - mu), ("prop1_upper", (1 / mu - 1) / 2)):
         p_min = cubes[name][0]
-        at_vertex = _zero(joint_value().subs({P[0]: p_min, q: 2 * p_min**2}) - rho_of_chi.subs(chi, chi2))
+        at_vertex = _zero(joint_value().subs({P[0]: p_min, w2: 1 - 2 * p_min**2}) - rho_of_chi.subs(chi, chi2))
         ok &= at_vertex
-        rows.append(f"mu {'<=' if name == 'prop1_lower' else '>='} 1/2: rho_x(p(Q-), 2 p(Q-)^2) = rho(Q-) {at_vertex}")
-    star = _zero(joint_value().subs({P[0]: p_star, q: 0}) - (p_star + 1)) and cubes["corollary_r"][1] == p_star
+        rows.append(f"mu {'<=' if name == 'prop1_lower' else '>='} 1/2: rho_x(p(Q-), 1 - 2 p(Q-)^2) = rho(Q-) {at_vertex}")
+    star = _zero(joint_value().subs({P[0]: p_star, w2: 1}) - (p_star + 1)) and cubes["corollary_r"][1] == p_star
     ok &= star
-    rows.append(f"rho_x(p(Q*+), 0) = 1 + p(Q*+) = rho(Q+) {star}")
+    rows.append(f"rho_x(p(Q*+), 1) = 1 + p(Q*+) = rho(Q+) {star}")
     return verdict_from(
         "certificate-largest-cube",
         SECTION,
@@ -238,7 +238,7 @@ def _largest_cube_claim() -> Claim:
         holds=ok,
         method="symbolic",
         evidence=(
-            "eq. (3), branch s = +1, L = 1, as rho_x(p_x, q) with q = p_y^2 + p_z^2; p(Q-) and p(Q*+) = rho(Q+) - 1 from "
+            "eq. (3), branch s = +1, L = 1, as rho_x(p_x, w2) with w2 = 1 - p_y^2 - p_z^2; p(Q-) and p(Q*+) = rho(Q+) - 1 from "
             "derivations.enclosures.strategy_cubes; rho(Q-) = rho(chi2) of the Q-axis parametrisation (Section 3.2) on both "
             "branches of chi2 (16): sympy.simplify of the differences is 0. The certificate of Proposition 2 takes rho_min and "
             "rho_max in these forms"
@@ -275,7 +275,19 @@ def module() -> Module:
     }
     for name in CUBES:
         functions.append(Function(f"{name}_scaled_cube", (mu,), cube_ends()[name], f"(a, b) = (p_min, p_max)/(1 - mu) of the cube of {what[name]}.", ("mu",)))
-    functions.append(Function("joint_value", (P[0], q), joint_value(), "rho_x of eq. (3), branch s = +1, L = 1, with q = p_y^2 + p_z^2.", ("px", "q")))
+    x = sp.Symbol("x", positive=True)
+    functions.append(
+        Function(
+            "transmission_factor",
+            (x,),
+            1 / sp.sqrt(x),
+            "The transmission factor of an eigenvalue x of M = J^-1 J^-T: 1/sqrt(x) (Section 4.3, claim sec4.3-transmission-factors).",
+            ("x",),
+        )
+    )
+    functions.append(
+        Function("joint_value", (P[0], w2), joint_value(), "rho_x of eq. (3), branch s = +1, L = 1, with w2 = 1 - p_y^2 - p_z^2 (>= 0).", ("px", "w2"))
+    )
     return Module(
         name="propositions",
         source="propositions",

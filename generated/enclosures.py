@@ -372,7 +372,7 @@ def q_point_largest_singular_value(r):
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
     # Output terms
-    return abs(2*_x0/(9 - 2*(_x0*_x0)).sqrt() - 1)
+    return -2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1
 
 
 def r_point_other_joint(r):
@@ -454,21 +454,20 @@ def rho_sr_equation(r):
 def rho_rq_equation(r):
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
     """
-    # Intermediate terms (11)
+    # Intermediate terms (10)
     _x0 = (r*r)
     _x1 = r - (3 - 2*_x0).sqrt()
     _x2 = r - (2 - _x0).sqrt()
-    _x3 = (_x2*_x2)
-    _x4 = _x3 - 4
-    _x5 = -_x4
-    _x6 = _x2/_x5.sqrt()
-    _x7 = 1/_x4
-    _x8 = (_x2*_x2*_x2*_x2)/(_x4*_x4)
-    _x9 = (_x2*_x2*_x2)
-    _x10 = 1/(_x5.sqrt()*_x5.sqrt()*_x5.sqrt())
+    _x3 = -_x2
+    _x4 = 4 - (_x2*_x2)
+    _x5 = 1/_x4.sqrt()
+    _x6 = _x3*_x5
+    _x7 = (_x3*_x3)/_x4
+    _x8 = (_x3*_x3*_x3*_x3)/(_x4*_x4)
+    _x9 = (_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt())
 
     # Output terms
-    return (flint.arb(1)/2)*flint.arb(2).sqrt()*((2*_x10*_x9 - _x3*_x7 - _x6*(16*_x10*_x9 - (_x2*_x2*_x2*_x2*_x2*_x2)/(_x4*_x4*_x4) - 4*(_x2*_x2*_x2*_x2*_x2)/(_x5.sqrt()*_x5.sqrt()*_x5.sqrt()*_x5.sqrt()*_x5.sqrt()) + 7*_x3*_x7 - 12*_x6 - 2*_x8 + 12).sqrt() - 2*_x6 - _x8 + 2)/((1 - _x6)*(_x6 + 1))).sqrt() - abs(2*_x1/(9 - 2*(_x1*_x1)).sqrt() - 1)
+    return 2*_x1/(9 - 2*(_x1*_x1)).sqrt() + (flint.arb(1)/2)*flint.arb(2).sqrt()*((_x6*((_x3*_x3*_x3*_x3*_x3*_x3)/(_x4*_x4*_x4) + 4*(_x3*_x3*_x3*_x3*_x3)/(_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()*_x4.sqrt()) + 12*_x6 - 7*_x7 - 2*_x8 - 16*_x9 + 12).sqrt() + 2*_x6 + _x7 - _x8 - 2*_x9 + 2)/((1 - _x6)*(-_x2*_x5 + 1))).sqrt() - 1
 
 
 def strategy1_equation(mu):
@@ -519,7 +518,7 @@ def q_point_smallest_factor(r):
     _x0 = r - (3 - 2*(r*r)).sqrt()
 
     # Output terms
-    return 1/(abs(2*_x0/(9 - 2*(_x0*_x0)).sqrt() - 1))
+    return 1/(-2*_x0/(9 - 2*(_x0*_x0)).sqrt() + 1)
 
 
 def prop1_upper_cube(mu):

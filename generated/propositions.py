@@ -141,10 +141,19 @@ def corollary_r_scaled_cube(mu):
     )
 
 
-def joint_value(px, q):
-    """rho_x of eq. (3), branch s = +1, L = 1, with q = p_y^2 + p_z^2.
+def transmission_factor(x):
+    """The transmission factor of an eigenvalue x of M = J^-1 J^-T: 1/sqrt(x) (Section 4.3, claim sec4.3-transmission-factors).
     """
     # Intermediate terms (0)
 
     # Output terms
-    return px + (1 - q).sqrt()
+    return 1/x.sqrt()
+
+
+def joint_value(px, w2):
+    """rho_x of eq. (3), branch s = +1, L = 1, with w2 = 1 - p_y^2 - p_z^2 (>= 0).
+    """
+    # Intermediate terms (0)
+
+    # Output terms
+    return px + w2.sqrt()

@@ -24,8 +24,8 @@ certificate-symmetry), so the boxes cover l_x <= l_y <= l_z.
 
 Tests: lemma (the box lies where every interval holds 0, and |p_min| > p* > 0 > p_min, 2 p_min^2 < 1,
 p* < p(Q+) on its mu interval), above-i, below-i (some joint i certainly beyond rho_max or below rho_min;
-p_j^2 + p_k^2 is clipped at 1, beyond which the cube leaves the cylinder of leg i), outside-i (the cube
-certainly leaves the cylinder of leg i).
+w_i^2 = 1 - p_j^2 - p_k^2 is clipped at 0, below which the cube leaves the cylinder of leg i), outside-i (the
+cube certainly leaves the cylinder of leg i).
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ from ..validate import callback, integer
 from .balls import ball, exact_ball, load_flint, precision
 from .boxes import Box
 from .definite import PREC
-from .leaves import CertificateError, Search, box_from_json, branch_and_bound, show, uncovered
+from .leaves import CertificateError, Search, box_from_json, branch_and_bound, describe, uncovered
 from .matrices import generated as enclosures
 from .taylor import Taylor, variables
 from .transmission import DOMAIN, FAILURES, HALF, _range
@@ -76,10 +76,10 @@ def branch(mu: tuple[Fraction, Fraction]) -> str | None:
 
 def _limits(name: str, mu: Any) -> tuple[Any, Any, Any, Any, Any]:
     """(rho_min, rho_max, p_min, p*, p(Q+)) at mu (a ball, or a Taylor model in mu): W_rho's limits as the joint values
-    rho_x(p(Q-), 2 p(Q-)^2) of Q- and 1 + p(Q*+) of (p(Q*+), 0, 0) (claim certificate-largest-cube)."""
+    rho_x(p(Q-), 1 - 2 p(Q-)^2) of Q- and 1 + p(Q*+) of (p(Q*+), 0, 0) (claim certificate-largest-cube)."""
     p_min, p_plus = getattr(enclosures(), f"{name}_cube")(mu)
     p_star = enclosures().corollary_q_cube(mu)[1]
-    rho_min = _generated().joint_value(p_min, 2 * p_min * p_min)
+    rho_min = _generated().joint_value(p_min, enclosures().axial_squares_from_point(p_min, p_min, p_min)[0])
     return rho_min, 1 + p_star, p_min, p_star, p_plus
 
 
@@ -94,22 +94,21 @@ def _farthest(lo: Any, s: Any) -> Any:
 
 def _infeasible(name: str, box: Box) -> str | None:
     """The name of a constraint the cube [l, l + s*]^3 violates for every (mu, l) of the box, or None."""
-    gen = _generated()
+    gen, axial = _generated(), enclosures().axial_squares_from_point
     rho_min, rho_max, p_min, p_star, _ = _limits(name, ball(*box.bounds[0]))
     s = p_star - p_min
     corner = [ball(lo, hi) for lo, hi in box.bounds[1:]]
-    near = [_distance(c, s) for c in corner]
-    far = [_farthest(c, s) for c in corner]
-    one = load_flint().arb(1)
+    near = axial(*(_distance(c, s) for c in corner))  # w_i^2 = 1 - p_j^2 - p_k^2, largest over the cube
+    far = axial(*(_farthest(c, s) for c in corner))  # and smallest
+    zero = load_flint().arb(0)
     for i in range(3):
-        j, k = (a for a in range(3) if a != i)
-        if far[j] ** 2 + far[k] ** 2 > 1:
+        if far[i] < 0:
             return f"outside-{AXES[i]}"
-        # rho_i decreases in q = p_j^2 + p_k^2: its value at the end of the range of q bounds it (q clipped at 1,
-        # beyond which the cube leaves the cylinder of leg i, outside W_rho either way)
-        if gen.joint_value(corner[i] + s, (near[j] ** 2 + near[k] ** 2).upper().min(one)) > rho_max:
+        # rho_i increases with w_i^2: its value at the end of the range of w_i^2 bounds it (w_i^2 clipped at 0,
+        # below which the cube leaves the cylinder of leg i, outside W_rho either way)
+        if gen.joint_value(corner[i] + s, near[i].lower().max(zero)) > rho_max:
             return f"above-{AXES[i]}"
-        if gen.joint_value(corner[i], (far[j] ** 2 + far[k] ** 2).lower().min(one)) < rho_min:
+        if gen.joint_value(corner[i], far[i].upper().max(zero)) < rho_min:
             return f"below-{AXES[i]}"
     return None
 
@@ -124,7 +123,7 @@ def _lemma(name: str, box: Box) -> bool:
     _, _, p_min, p_star, p_plus = _limits(name, mu)
     s = _range_of(p_star - p_min)
     inside = all(exact_ball(hi) <= 0 for _, hi in box.bounds[1:]) and all(exact_ball(lo) + s >= 0 for lo, _ in box.bounds[1:])
-    conditions = (-p_min, p_star, -p_min - p_star, 1 - 2 * p_min * p_min, p_plus - p_star)
+    conditions = (-p_min, p_star, -p_min - p_star, enclosures().axial_squares_from_point(p_min, p_min, p_min)[0], p_plus - p_star)
     return inside and all(_range_of(c) > 0 for c in conditions)
 
 
@@ -220,14 +219,14 @@ def check(section: dict[str, Any]) -> str | None:
                 raise CertificateError(f"prop2 leaf {i}: unknown test {test!r} (expected one of {', '.join(TESTS)})")
             name = branch(box.bounds[0])
             if name is None:
-                return f"prop2 leaf {i} {show(box)}: its mu interval crosses 1/2"
+                return f"prop2 leaf {i} {describe(box)}: its mu interval crosses 1/2"
             if not run_test(name, box, test):
-                return f"prop2 leaf {i} {show(box)}: test {test} fails"
+                return f"prop2 leaf {i} {describe(box)}: test {test} fails"
             boxes.append(box)
             if test == "lemma":
                 lemma_mu.append(Box(box.bounds[:1]))
         missing = uncovered(boxes, Box(((lo, hi), CORNERS, CORNERS, CORNERS)), _sorted)
         if missing is not None:
-            return f"prop2: no leaf covers {show(missing)}"
+            return f"prop2: no leaf covers {describe(missing)}"
         gap = uncovered(lemma_mu, Box(((lo, hi),)), lambda b: True)
-        return None if gap is None else f"prop2: the lemma (C* inside W_rho) is not shown for mu in {show(gap)}"
+        return None if gap is None else f"prop2: the lemma (C* inside W_rho) is not shown for mu in {describe(gap)}"

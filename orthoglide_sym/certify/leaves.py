@@ -42,7 +42,7 @@ def box_from_json(data: Any, dimension: int, where: str) -> Box:
     return Box(bounds)
 
 
-def show(box: Box) -> str:
+def describe(box: Box) -> str:
     return " x ".join(f"[{lo}, {hi}]" for lo, hi in box.bounds)
 
 

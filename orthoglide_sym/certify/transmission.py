@@ -39,12 +39,12 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
-from ..validate import callback, exact, integer, one_of
+from ..validate import callback, exact, integer, one_of, show
 from .balls import ball, bounds, exact_ball, load_flint, precision
 from .boxes import Box
 from .definite import PREC, taylor_definite
 from .gradient import Gradient
-from .leaves import CertificateError, Search, box_from_json, branch_and_bound, show, uncovered
+from .leaves import CertificateError, Search, box_from_json, branch_and_bound, describe, uncovered
 from .logic import Outcome
 from .matrices import generated as enclosures
 from .matrices import gram_cartesian, taylor_model
@@ -321,7 +321,8 @@ def _factor(side: str, gram: list[list[Any]]) -> tuple[Fraction, Fraction]:
     """An enclosure of the transmission factor that breaks the side's bound: the largest, lambda_min(M)^(-1/2) (lower side),
     or the smallest, lambda_max(M)^(-1/2) (upper side)."""
     low, high = (smallest_lower(gram), smallest_upper(gram)) if side == "lower" else (largest_lower(gram), largest_upper(gram))
-    return bounds(1 / high.upper().sqrt())[0], bounds(1 / low.lower().sqrt())[1]
+    factor = _generated().transmission_factor  # decreasing in the eigenvalue
+    return bounds(factor(high.upper()))[0], bounds(factor(low.lower()))[1]
 
 
 def _refute(kind: str, box: Box) -> dict[str, Any] | None:
@@ -379,10 +380,10 @@ def _close(kind: str, box: Box) -> tuple[str | None, list[float]]:
 
 def _range(mu_range: Any) -> tuple[Fraction, Fraction]:
     if not isinstance(mu_range, (tuple, list)) or len(mu_range) != 2:
-        raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {mu_range!r}")
+        raise InputError(f"mu_range must be a pair (mu_min, mu_max), got {show(mu_range)}")
     lo, hi = exact("mu_range[0]", mu_range[0]), exact("mu_range[1]", mu_range[1])
     if not 0 < lo < hi < 1:
-        raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{lo}, {hi}]")
+        raise InputError(f"mu_range must satisfy 0 < mu_min < mu_max < 1, got [{show(lo)}, {show(hi)}]")
     return lo, hi
 
 
@@ -461,7 +462,7 @@ def check(kind: str, section: dict[str, Any]) -> str | None:
                 raise CertificateError(f"{kind} leaf {i}: closed_by must be a string, got {test!r}")
             failure = check_leaf(kind, box, test)
             if failure is not None:
-                return f"{kind} leaf {i} {show(box)}: {failure}"
+                return f"{kind} leaf {i} {describe(box)}: {failure}"
             boxes.append(box)
         missing = uncovered(boxes, Box(((lo, hi), UNIT, UNIT, UNIT)), _fundamental)
-        return None if missing is None else f"{kind}: no leaf covers {show(missing)}"
+        return None if missing is None else f"{kind}: no leaf covers {describe(missing)}"

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import sys
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -15,7 +16,8 @@ from ..atomic import write_atomic
 from ..certify import largest_cube, leaves, transmission
 from ..errors import InputError
 from ..progress import bar
-from .support import output_file
+from ..validate import show
+from .support import command, output_file, runs
 
 PROPOSITIONS = ("prop1", "corollary", "prop2")
 WHAT = ("constants", *PROPOSITIONS, "singularity", "all")
@@ -68,9 +70,9 @@ def _check(args: argparse.Namespace) -> int:
     try:
         data = json.loads(Path(args.check).read_text(encoding="utf-8"))
     except OSError as exc:
-        raise InputError(f"--check: cannot read {args.check!r}: {exc.strerror or exc}") from None
+        raise InputError(f"--check: cannot read {show(args.check)}: {exc.strerror or exc}") from None
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise InputError(f"--check: {args.check!r} is not a JSON record ({exc})") from None
+        raise InputError(f"--check: {show(args.check)} is not a JSON record ({exc})") from None
     try:
         results = certify.check_record(data)
     except certify.CertificateError as exc:
@@ -104,7 +106,7 @@ def _mu_range(args: argparse.Namespace) -> tuple[Fraction, Fraction] | None:
         try:
             values.append(Fraction(text))
         except (ValueError, ZeroDivisionError):
-            raise InputError(f"{option} must be a number or a fraction p/q, got {text!r}") from None
+            raise InputError(f"{option} must be a number or a fraction p/q, got {show(text)}") from None
     if not 0 < values[0] < values[1] < 1:
         raise InputError(f"--mu-min and --mu-max must satisfy 0 < mu-min < mu-max < 1, got {values[0]} and {values[1]}")
     return values[0], values[1]
@@ -117,14 +119,20 @@ def run(args: argparse.Namespace) -> int:
         return _check(args)
     if args.record is not None and args.what != "all":
         raise InputError("--record writes the whole certificate: use it with --what all")
+    if args.record == "-" and args.json:
+        raise InputError("--record - and --json both print to standard output: give one of them")
     mu_range = _mu_range(args)
-    target = None if args.record is None else output_file("--record", args.record)
+    target = None if args.record in (None, "-") else output_file("--record", args.record)
     data, searches = record(args.what, args.quiet, mu_range)
+    certificate = leaves.dumps(data) + "\n"
+    if args.record == "-":
+        sys.stdout.write(certificate)
+        return 0
     if target is not None:
         try:
-            write_atomic(target, leaves.dumps(data) + "\n")
+            write_atomic(target, certificate)
         except OSError as exc:
-            raise InputError(f"--record: cannot write {args.record!r}: {exc.strerror or exc}") from None
+            raise InputError(f"--record: cannot write {show(args.record)}: {exc.strerror or exc}") from None
     if args.json:
         if args.what == "constants":
             print(json.dumps({k: {"lower": v["lower"], "upper": v["upper"]} for k, v in data["constants"].items()}, indent=2))
@@ -144,15 +152,24 @@ def run(args: argparse.Namespace) -> int:
 
 
 def register(sub: Any) -> None:
-    p = sub.add_parser(
+    p = command(
+        sub,
         "certify",
-        help="rigorous enclosures (arb balls): the constants, Propositions 1-2, the Corollary, the prototype's singularity-freeness",
+        "rigorous enclosures (arb balls): the constants, Propositions 1-2, the Corollary, the prototype's singularity-freeness",
+        units="joint values in units of L (L = 1); the prototype's joint spaces as designed for mu = 0.5",
+        examples=[
+            "certify --what constants",
+            "certify --what prop1 --mu-min 0.3 --mu-max 0.95 --json",
+            "certify --record derivations/certificates.json",
+            "certify --check derivations/certificates.json",
+        ],
     )
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
     p.add_argument("--mu-min", metavar="A", help="with --what prop1, corollary or prop2: the lower end of mu (a number or p/q)")
     p.add_argument("--mu-max", metavar="B", help="with --what prop1, corollary or prop2: the upper end of mu")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE")
+    p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
+                   "replaced whole); '-' prints it instead of the summary")
     p.add_argument("--check", metavar="FILE", help="re-verify the certificates recorded in FILE without searching: exit 0 if all hold, 1 if not")
-    p.set_defaults(run=run)
+    runs(p, run)
