@@ -3,9 +3,9 @@
 The certificates are computed by python-flint's arb ball arithmetic in the runtime
 (`orthoglide certify --record derivations/certificates.json`, about 30 s); the derivations only
 read them, so `python -m derivations [--check]` stays fast and never reruns a branch and bound
-(tests/test_certify.py reruns it at the recorded settings). Verdicts are computed here from the
-certificate content: the constants against the derivations' own 75-digit values, the
-propositions from the counts of certified, relaxed, undecided and refuted boxes.
+(the test suite and CI re-verify the recorded leaves with `orthoglide certify --check`). Verdicts are
+computed here from the certificate content: the constants against the derivations' own 75-digit
+values, the propositions from their leaves and their undecided and refuted boxes.
 """
 
 from __future__ import annotations
@@ -64,7 +64,9 @@ def proposition_claim(kind: str, section: str, title: str, paper: str, sampled_h
         f"certified for {domain}: {c['certified']} leaves ({tests}), {len(c['undecided'])} undecided, {len(c['refuted'])} refuted"
     )
     evidence = (
-        f"branch and bound ({RECORD}): {c['statement']}; boxes {c['box']}; {c['symmetry']}; {c['boxes_processed']} boxes "
+        f"branch and bound ({RECORD}): {c['statement']}; boxes {c['box']}; {c['symmetry']}; "
+        + (f"{c['branches']}; " if "branches" in c else "")
+        + f"{c['boxes_processed']} boxes "
         f"processed, depth {c['depth']}; every leaf is listed as exact rationals with the test that closed it and is "
         f"re-verified without searching by {CHECK} (run by the test suite); {PREMISE[kind]}. Second line of evidence: {sampled}"
     )

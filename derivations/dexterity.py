@@ -511,7 +511,9 @@ def _eq14() -> Claim:
             f"{len(sampled)} points (i, j, k) L/{LATTICE_STEPS} of W0 other than p0 (mpmath eigsy of J^-1 J^-T, double precision) "
             f"sigma_min <= {nstr(top[1][2])} (at {text(top[0])}) and sigma_max >= {nstr(bottom[1][0])} (at "
             f"{text(bottom[0])}). The margin closes at the boundary: sigma_min -> 1 at the sphere points like L(-1,1,1)/sqrt(3) "
-            f"(rho_x = 0, excluded by (2)), where J^-1 = {text(at_corner)} has singular values {text(corner_sigma)}"
+            f"(rho_x = 0, excluded by (2)), where J^-1 = {text(at_corner)} has singular values {text(corner_sigma)}. "
+            "Not certified: sigma_min = 1 at p0 (a triple singular value) and in the limit at boundary points such as the one above, so no "
+            "enclosure over boxes that meet them shows sigma_min < 1 strictly; that needs a local expansion at each"
         ),
     )
 

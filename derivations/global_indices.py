@@ -499,7 +499,9 @@ def _curve_claims() -> Iterator[Claim]:
         method="numeric",
         evidence=(
             f"{ranges.SEARCH} agrees with the larger of the two closed forms (1/smallest singular value at R-, Q+): "
-            + "; ".join(rows) + f" (largest relative difference {worst:.3g}); brute force over W_rho in tests/test_indices.py"
+            + "; ".join(rows) + f" (largest relative difference {worst:.3g}); brute force over W_rho in tests/test_indices.py. "
+            "Not certified: (29) ranges over the (rho_min, rho_max) plane, and its maximum over each W_rho is attained at R- or "
+            "Q+, where it is tight, so a certificate needs expansions from those vertices in five variables (two limits, three joints)"
         ),
     )
 

@@ -460,7 +460,9 @@ def _software_limit_claim() -> Claim:
         evidence=(
             f"the joint sum at the vertex Q+ ({text(software_limit())} at the Q point of joint value r); J-Space1 cut by the plane: "
             f"{found.how}. Not general: for mu = 1/4 the same limit leaves assembly margin {float(small_margin):.4f} <= 0 "
-            "(singular points remain); the runtime finds the remedy failing below mu ~ 0.293"
+            "(singular points remain); the runtime finds the remedy failing below mu ~ 0.293. Not certified here: the "
+            "singularity-freeness under the limit is (claim sec6-singularity-certified); the range of mu over the joint box cut by "
+            "the plane rests on the search above, with no enclosure of its extremes"
         ),
     )
 

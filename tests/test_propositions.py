@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from orthoglide_sym.generated import enclosures
 from orthoglide_sym.generated import propositions as gen
 
-from orthoglide_sym import certify, workspace
+from orthoglide_sym import certify, claims, workspace
 from orthoglide_sym.certify import largest_cube, transmission
 from orthoglide_sym.certify.balls import bounds, exact_ball, load_flint
 from orthoglide_sym.certify.boxes import Box
@@ -74,6 +74,22 @@ def test_recorded_leaves_are_exact_rational_boxes_mu_first():
             box = box_from_json(leaf, 4, kind)
             assert certify.DOMAIN[0] <= box.bounds[0][0] < box.bounds[0][1] <= certify.DOMAIN[1]
             assert all(isinstance(v, str) for pair in leaf for v in pair)
+
+
+def test_the_claims_are_certified_on_the_domain_with_the_sampling_kept():
+    record = {c["id"]: c for c in claims.claims()}
+    lo, hi = certify.DOMAIN
+    for kind in ("prop1", "corollary", "prop2"):
+        c = record[kind]
+        assert (c["method"], c["verdict"]) == ("certified", "confirmed")
+        assert c["domain"].startswith(f"mu in [{lo}, {hi}]") and "Second line of evidence: " in c["evidence"]
+
+
+def test_the_other_numeric_claims_are_proved_or_say_why_not():
+    record = {c["id"]: c for c in claims.claims()}
+    for name in ("eq7-inverse", "eq14", "eq18", "eq29", "eq34", "sec6-software-limit"):
+        c = record[name]
+        assert c["method"] in ("symbolic", "certified") or "Not certified" in c["evidence"], name
 
 
 # --------------------------------------------------------------------------- tampering
@@ -185,6 +201,24 @@ def test_corollary_cells_around_mu_star_have_certified_branches():
     assert names == ["corollary_r", "sliver", "corollary_q", "corollary_q"]
     sliver = cells[1]
     assert sliver[0] < Fraction(star.lower) < Fraction(star.upper) < sliver[1] and sliver[1] - sliver[0] <= Fraction(2, 2**60)
+
+
+def test_the_corollary_branch_of_every_recorded_leaf_is_certified_on_its_mu_interval():
+    """Q- bound - R- bound has a certified sign on the leaf (then it is away from its root mu*) or the leaf takes the hull
+    of both lower ends: nothing assumes a single sign change."""
+    star = certify.enclose_constants()["mu_star"]
+    lower, upper = Fraction(star.lower), Fraction(star.upper)
+    names = []
+    for leaf in STORED["corollary"]["leaves"]:
+        mu = (Fraction(leaf[0][0]), Fraction(leaf[0][1]))
+        names.append(transmission.branch("corollary", mu))
+        assert names[-1] != "corollary_q" or mu[0] >= lower
+        assert names[-1] != "corollary_r" or mu[1] <= upper
+    assert set(names) == {"corollary_q", "corollary_r", "sliver"}
+    assert transmission.branch("corollary", (lower - Fraction(1, 10**6), upper + Fraction(1, 10**6))) == "sliver"
+    a, _ = transmission._cube_ends("sliver", exact_ball(Fraction(1, 2)), (Fraction(1, 2), Fraction(3, 5)))
+    for m in (Fraction(1, 2), Fraction(11, 20), Fraction(3, 5)):
+        assert a.contains(gen.corollary_q_scaled_cube(exact_ball(m))[0]) and a.contains(gen.corollary_r_scaled_cube(exact_ball(m))[0])
 
 
 # --------------------------------------------------------------------------- soundness of the tests

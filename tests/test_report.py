@@ -129,6 +129,15 @@ def test_report_without_figures_has_summary_errata_and_one_entry_per_claim(tmp_p
     assert page.count("<math>") >= math > 50
 
 
+def test_the_propositions_show_as_certified_on_their_domain():
+    """What a reader sees of Propositions 1-2 and the Corollary: confirmed (certified), with the exact mu domain."""
+    md = render.markdown(report.document())
+    for kind in ("prop1", "corollary", "prop2"):
+        entry = md.split(f'<a id="{kind}"></a>')[1].split("<a id=")[0]
+        assert "**confirmed** (certified)" in entry, entry[:300]
+        assert "*holds on*: mu in \\[1/1000, 999999/1000000\\]" in entry and "0 undecided" in entry
+
+
 def test_every_verdict_and_method_of_the_record_is_rendered(monkeypatch):
     """A verdict or method the report has not seen before is shown like the others, counted in the summary."""
     new = dict(claims.claims()[0], id="eq1-survey", verdict="surveyed", method="survey", title="A new kind of claim")

@@ -69,6 +69,14 @@ TESTS = {
     "vertex1": "expansion from the vertex the box holds: dS/dt of the diagonal-direction Schur complement has the sign that makes S grow",
     "vertex2": "expansion from the vertex the box holds: dS/dt of the plane Schur complement, 2x2, semidefinite with the sign that makes S grow",
 }
+BRANCHES = {
+    "prop1": "chi2 of (16) is 1 - mu on the leaves within mu <= 1/2 and (1/mu - 1)/2 on those within mu >= 1/2; no leaf crosses 1/2",
+    "corollary": (
+        "rho_min = max(Q- bound, R- bound) of (36b) is, on each leaf, the Q- bound where Q- bound - R- bound is certified positive on "
+        "its mu interval, the R- bound where certified negative, and the hull of both elsewhere: no assumption on where or how often "
+        "the difference changes sign (check re-derives the branch of every leaf)"
+    ),
+}
 SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover t_x <= t_y <= t_z"
 FAILURES = (ArithmeticError, ValueError)  # Undefined, ZeroDivisionError, a series denominator holding 0: the test fails
 
@@ -414,6 +422,7 @@ def record(kind: str, mu_range: tuple[Fraction, Fraction], max_depth: int, searc
         "mu_range": [str(v) for v in mu_range],
         "box": "mu, then t in [0, 1]^3: the point (1 - mu)(a + t (b - a)) of the cube (1 - mu)[a, b]^3",
         "symmetry": SYMMETRY,
+        "branches": BRANCHES[kind],
         "tests": {"lower/upper": "the test that proved K - mu^2 W^2 >= 0 (factors <= 1/mu) / W^2 - mu^2 K >= 0 (factors >= mu)", **TESTS},
         "max_depth": max_depth,
         "boxes_processed": search.processed,
