@@ -181,11 +181,12 @@ def test_sub_range_json_summary(capsys):
         ["--what", "prop1", "--mu-max", "1"],
         ["--what", "prop1", "--mu-min", "nan"],
         ["--what", "corollary", "--mu-min", "1/0"],
+        ["--what", "prop1", "--mu-min", "1e400"],
     ],
 )
 def test_bad_sub_ranges_exit_2(argv):
     run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "certify", "--quiet", *argv], capture_output=True, text=True, cwd=ROOT)
-    assert run.returncode == 2 and run.stderr.count("\n") == 1 and "mu" in run.stderr
+    assert run.returncode == 2 and run.stderr.count("\n") == 1 and "mu" in run.stderr and len(run.stderr) < 200
 
 
 @pytest.mark.parametrize("mu_range", [(Fraction(99, 100), Fraction(999, 1000)), (Fraction(1, 100), Fraction(1, 50))])

@@ -108,7 +108,7 @@ def _mu_range(args: argparse.Namespace) -> tuple[Fraction, Fraction] | None:
         except (ValueError, ZeroDivisionError):
             raise InputError(f"{option} must be a number or a fraction p/q, got {show(text)}") from None
     if not 0 < values[0] < values[1] < 1:
-        raise InputError(f"--mu-min and --mu-max must satisfy 0 < mu-min < mu-max < 1, got {values[0]} and {values[1]}")
+        raise InputError(f"--mu-min and --mu-max must satisfy 0 < mu-min < mu-max < 1, got {show(values[0])} and {show(values[1])}")
     return values[0], values[1]
 
 
