@@ -111,6 +111,17 @@ def test_a_removed_leaf_is_missing(small_record, tmp_path, kind):
     assert run.returncode == 1 and f"{kind}: no leaf covers" in run.stdout, run.stdout
 
 
+def test_a_copy_of_the_record_with_one_leaf_shrunk_fails(tmp_path):
+    """The checked-in record, one leaf of the Corollary cut to half its mu interval: the rest is left uncovered."""
+    data = copy.deepcopy(STORED)
+    leaf = data["corollary"]["leaves"][200]
+    lo, hi = (Fraction(v) for v in leaf[0])
+    leaf[0] = [str(lo), str((lo + hi) / 2)]
+    run = _check(tmp_path, data)
+    assert run.returncode == 1 and run.stdout.splitlines()[0].startswith("prop1: 508 leaves re-verified"), run.stdout
+    assert f"corollary: no leaf covers [{(lo + hi) / 2}, {hi}]" in run.stdout, run.stdout
+
+
 @pytest.mark.parametrize("kind", ["prop1", "corollary", "prop2"])
 def test_a_grown_leaf_fails_its_test(small_record, tmp_path, kind):
     """Widen one leaf to the whole t (or corner) range: its named test no longer holds there."""
