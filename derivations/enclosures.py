@@ -165,8 +165,24 @@ def claims() -> Iterator[Claim]:
     return iter(())
 
 
+ARGUMENTS = {
+    "rx": "the joint value rho_x, in units of L",
+    "ry": "the joint value rho_y, in units of L",
+    "rz": "the joint value rho_z, in units of L",
+    "s": "sqrt(assembly_margin(rx, ry, rz)), >= 0",
+    "px": "the tool point's coordinate p_x, in units of L",
+    "py": "the tool point's coordinate p_y, in units of L",
+    "pz": "the tool point's coordinate p_z, in units of L",
+    "rho": "the joint value of the Q-axis point, in units of L",
+    "p": "the coordinate of the Q-axis point (p, p, p), in units of L",
+    "r": "the joint limit of the critical point, in units of L",
+    "mu": "the bound mu of the transmission factors, 0 < mu < 1",
+}
+RETURNS = "a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix"
+
+
 def _f(name: str, args: tuple[sp.Symbol, ...], outputs, doc: str, names: tuple[str, ...]) -> Function:
-    return Function(name, args, outputs, doc, names)
+    return Function(name, args, outputs, doc, names, tuple(ARGUMENTS[n] for n in names), RETURNS)
 
 
 def module() -> Module:

@@ -249,6 +249,16 @@ def _largest_cube_claim() -> Claim:
 # --------------------------------------------------------------------------- generated code
 
 
+ARGS_DOC = (
+    "the bound mu of the transmission factors, 0 < mu < 1",
+    "the cube's lower end divided by 1 - mu (a scaled_cube function gives it)",
+    "the cube's upper end divided by 1 - mu",
+    "the point's place t_x in [0, 1] between the cube's ends, along x",
+    "the same along y",
+    "the same along z",
+)
+
+
 def module() -> Module:
     args = (mu, a, b, *T)
     names = ("mu", "a", "b", "tx", "ty", "tz")
@@ -264,6 +274,8 @@ def module() -> Module:
                 f"the transmission factors are {'at most 1/mu' if side == 'lower' else 'at least mu'} at the point."
             ),
             names,
+            ARGS_DOC,
+            "the 3x3 matrix as a tuple of rows, each entry a ball (or a model) enclosing its value",
         )
         for side in SIDES
     ]
@@ -274,7 +286,17 @@ def module() -> Module:
         "corollary_r": "the Corollary for mu <= mu* (rho_min the R- bound of (36b))",
     }
     for name in CUBES:
-        functions.append(Function(f"{name}_scaled_cube", (mu,), cube_ends()[name], f"(a, b) = (p_min, p_max)/(1 - mu) of the cube of {what[name]}.", ("mu",)))
+        functions.append(
+            Function(
+                f"{name}_scaled_cube",
+                (mu,),
+                cube_ends()[name],
+                f"(a, b) = (p_min, p_max)/(1 - mu) of the cube of {what[name]}.",
+                ("mu",),
+                (ARGS_DOC[0],),
+                "(a, b): the cube's ends divided by 1 - mu, in units of L",
+            )
+        )
     x = sp.Symbol("x", positive=True)
     functions.append(
         Function(
@@ -283,10 +305,20 @@ def module() -> Module:
             1 / sp.sqrt(x),
             "The transmission factor of an eigenvalue x of M = J^-1 J^-T: 1/sqrt(x) (Section 4.3, claim sec4.3-transmission-factors).",
             ("x",),
+            ("an eigenvalue of M = J^-1 J^-T, x > 0",),
+            "the transmission factor 1/sqrt(x)",
         )
     )
     functions.append(
-        Function("joint_value", (P[0], w2), joint_value(), "rho_x of eq. (3), branch s = +1, L = 1, with w2 = 1 - p_y^2 - p_z^2 (>= 0).", ("px", "w2"))
+        Function(
+            "joint_value",
+            (P[0], w2),
+            joint_value(),
+            "rho_x of eq. (3), branch s = +1, L = 1, with w2 = 1 - p_y^2 - p_z^2 (>= 0).",
+            ("px", "w2"),
+            ("the tool point's coordinate p_x, in units of L", "1 - p_y^2 - p_z^2 >= 0 (the squared axial part (rho_x - p_x)^2)"),
+            "the joint value rho_x, in units of L",
+        )
     )
     return Module(
         name="propositions",

@@ -626,6 +626,8 @@ def module() -> Module:
                 "generalised: p_min + sqrt(1 - 2 max(p_min^2, p_max^2)) at a vertex next to Q-, p_max + 1 at the\n"
                 "face point S+ (strategy 1, step iii).",
                 ("p_min", "p_max"),
+                ("the cube's lowest coordinate, p_min <= 0, in units of L", "the cube's highest coordinate, p_max >= 0, in units of L"),
+                "(rho_min, rho_max) spanned by the cube, in units of L",
             ),
             Function(
                 "largest_cube",
@@ -635,6 +637,8 @@ def module() -> Module:
                 "p_max = rho_max - 1, p_min the larger of the Q coordinate of eq. (17) at rho_min and\n"
                 "rho_min - sqrt(1 - 2 p_max^2) (strategies 2 and 3, step ii).",
                 ("rho_min", "rho_max"),
+                ("the lower joint limit, in units of L", "the upper joint limit, in units of L"),
+                "(p_min, p_max) of the largest cube, in units of L",
             ),
             Function(
                 "software_joint_sum_limit",
@@ -643,6 +647,8 @@ def module() -> Module:
                 "rho_x + rho_y + rho_z at the Q point of joint value r; at r = rho(Q+) it is strategy 1's software\n"
                 "limit rho_x + rho_y + rho_z <= 3 rho(Q+) of Section 6.",
                 ("r",),
+                ("the joint value of the Q point, in units of L",),
+                "rho_x + rho_y + rho_z there, in units of L",
             ),
         ),
     )

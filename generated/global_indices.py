@@ -6,6 +6,9 @@ and the curves phi_QQ, phi_RQ (28), (30).
 """
 import numpy
 
+Real = float | numpy.ndarray
+"""A number or an array of numbers (arrays broadcast together)."""
+
 # root of 3*mu**3 - 17*mu**2 + 12*mu - 2 = 0 where the R- and Q- bounds of (36b) meet (not squared)
 mu_star = '0.538707493512651183224091983577019355168425333574775461736655'
 
@@ -37,29 +40,58 @@ CONSTANTS = ('mu_star', 'rho_SR', 'rho_RQ', 'mu_min_at_rho_SR', 'mu_min_at_rho_R
 RHO_MAX_REGULAR = 1.224744871391589
 
 
-def symmetric_rho_max(mu):
+def symmetric_rho_max(mu: Real) -> Real:
     """Upper joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36a).
+
+    Args:
+        mu: the lower bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        rho_max, in units of L
     """
-    # Intermediate terms (0)
+
+    # Total ops: 12
+
+    # Intermediate terms (1)
+    _x0 = mu - 1
 
     # Output terms
-    return -1/2*numpy.sqrt(2)*(mu - 3)/numpy.sqrt((mu - 1)**2 + 2)
+    return -1/2*numpy.sqrt(2)*(mu - 3)/numpy.sqrt(_x0**2 + 2)
 
 
-def symmetric_rho_min(mu):
+def symmetric_rho_min(mu: Real) -> Real:
     """Lower joint limit for the symmetric bounds [mu, 1/mu] over W_rho, eq. (36b):
     the Q- bound for mu >= mu*, the R- bound below.
+
+    Args:
+        mu: the lower bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        rho_min, in units of L
     """
-    # Intermediate terms (1)
-    _x0 = (mu - 1)**2
+
+    # Total ops: 19
+
+    # Intermediate terms (2)
+    _x1 = mu - 1
+    _x0 = _x1**2
 
     # Output terms
     return numpy.maximum(mu/numpy.sqrt(_x0 + 1), (1/2)*numpy.sqrt(2)*(3*mu - 1)/numpy.sqrt(_x0 + 2*mu**2))
 
 
-def qq_curve(chi):
+def qq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_QQ, chi in (0, 1/4), eq. (28a).
+
+    Args:
+        chi: the curve's parameter chi
+
+    Returns:
+        (rho_min, rho_max), in units of L
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = chi**2
 
@@ -70,9 +102,18 @@ def qq_curve(chi):
     )
 
 
-def rq_curve(chi):
+def rq_curve(chi: Real) -> tuple[Real, Real]:
     """(rho_min, rho_max) on phi_RQ, chi in (-1/2, 0), eq. (30a).
+
+    Args:
+        chi: the curve's parameter chi
+
+    Returns:
+        (rho_min, rho_max), in units of L
     """
+
+    # Total ops: 15
+
     # Intermediate terms (1)
     _x0 = chi**2
 

@@ -5,14 +5,31 @@ for python-flint arb balls and for the Taylor models of orthoglide_sym.certify.t
 """
 import flint
 
+Ball = flint.arb | flint.arb_series
+"""An arb ball, or an arb power series (for derivatives)."""
 
-def lower_matrix(mu, a, b, tx, ty, tz):
+
+def lower_matrix(mu: Ball, a: Ball, b: Ball, tx: Ball, ty: Ball, tz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """K - mu^2 W^2 at p = (1 - mu)(a + t (b - a)), divided by 1 - mu.
 
     Positive semidefinite iff M - mu^2 I is, M = J^-1 J^-T (W M W = K, L = 1):
     the transmission factors are at most 1/mu at the point.
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+        a: the cube's lower end divided by 1 - mu (a scaled_cube function gives it)
+        b: the cube's upper end divided by 1 - mu
+        tx: the point's place t_x in [0, 1] between the cube's ends, along x
+        ty: the same along y
+        tz: the same along z
+
+    Returns:
+        the 3x3 matrix as a tuple of rows, each entry a ball (or a model) enclosing its value
     """
-    # Intermediate terms (24)
+
+    # Total ops: 67
+
+    # Intermediate terms (27)
     _x0 = (mu*mu)
     _x1 = mu - 1
     _x2 = a - b
@@ -26,10 +43,13 @@ def lower_matrix(mu, a, b, tx, ty, tz):
     _x10 = -_x2*tx + a
     _x11 = (_x1*_x1)
     _x12 = -_x2
-    _x13 = _x11*((_x12*ty + a)*(_x12*ty + a))
-    _x14 = _x11*((_x12*tz + a)*(_x12*tz + a)) - 1
+    _x24 = _x12*ty + a
+    _x13 = _x11*(_x24*_x24)
+    _x25 = _x12*tz + a
+    _x14 = _x11*(_x25*_x25) - 1
     _x15 = _x10*(-_x13 - _x14).sqrt()
-    _x16 = _x11*((_x12*tx + a)*(_x12*tx + a))
+    _x26 = _x12*tx + a
+    _x16 = _x11*(_x26*_x26)
     _x17 = _x3*(-_x14 - _x16).sqrt()
     _x18 = -_x15 - _x17 - _x8
     _x19 = _x7*(-_x13 - _x16 + 1).sqrt()
@@ -46,13 +66,27 @@ def lower_matrix(mu, a, b, tx, ty, tz):
     )
 
 
-def upper_matrix(mu, a, b, tx, ty, tz):
+def upper_matrix(mu: Ball, a: Ball, b: Ball, tx: Ball, ty: Ball, tz: Ball) -> tuple[tuple[Ball, ...], ...]:
     """W^2 - mu^2 K at p = (1 - mu)(a + t (b - a)), divided by 1 - mu.
 
     Positive semidefinite iff mu^-2 I - M is, M = J^-1 J^-T (W M W = K, L = 1):
     the transmission factors are at least mu at the point.
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+        a: the cube's lower end divided by 1 - mu (a scaled_cube function gives it)
+        b: the cube's upper end divided by 1 - mu
+        tx: the point's place t_x in [0, 1] between the cube's ends, along x
+        ty: the same along y
+        tz: the same along z
+
+    Returns:
+        the 3x3 matrix as a tuple of rows, each entry a ball (or a model) enclosing its value
     """
-    # Intermediate terms (21)
+
+    # Total ops: 61
+
+    # Intermediate terms (24)
     _x0 = mu - 1
     _x1 = a - b
     _x2 = -_x1*ty + a
@@ -64,10 +98,13 @@ def upper_matrix(mu, a, b, tx, ty, tz):
     _x8 = -_x1*tx + a
     _x9 = (_x0*_x0)
     _x10 = -_x1
-    _x11 = _x9*((_x10*ty + a)*(_x10*ty + a))
-    _x12 = _x9*((_x10*tz + a)*(_x10*tz + a)) - 1
+    _x21 = _x10*ty + a
+    _x11 = (_x21*_x21)*_x9
+    _x22 = _x10*tz + a
+    _x12 = (_x22*_x22)*_x9 - 1
     _x13 = _x8*(-_x11 - _x12).sqrt()
-    _x14 = _x9*((_x10*tx + a)*(_x10*tx + a))
+    _x23 = _x10*tx + a
+    _x14 = (_x23*_x23)*_x9
     _x15 = _x2*(-_x12 - _x14).sqrt()
     _x16 = _x7*(_x13 + _x15 + _x5)
     _x17 = _x4*(-_x11 - _x14 + 1).sqrt()
@@ -83,11 +120,21 @@ def upper_matrix(mu, a, b, tx, ty, tz):
     )
 
 
-def prop1_lower_scaled_cube(mu):
+def prop1_lower_scaled_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(a, b) = (p_min, p_max)/(1 - mu) of the cube of Proposition 1 for mu <= 1/2 (chi2 = 1 - mu).
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        (a, b): the cube's ends divided by 1 - mu, in units of L
     """
-    # Intermediate terms (1)
-    _x0 = ((mu - 1)*(mu - 1))
+
+    # Total ops: 15
+
+    # Intermediate terms (2)
+    _x1 = mu - 1
+    _x0 = (_x1*_x1)
 
     # Output terms
     return (
@@ -96,11 +143,21 @@ def prop1_lower_scaled_cube(mu):
     )
 
 
-def prop1_upper_scaled_cube(mu):
+def prop1_upper_scaled_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(a, b) = (p_min, p_max)/(1 - mu) of the cube of Proposition 1 for mu >= 1/2 (chi2 = (1/mu - 1)/2).
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        (a, b): the cube's ends divided by 1 - mu, in units of L
     """
-    # Intermediate terms (2)
-    _x0 = ((mu - 1)*(mu - 1))
+
+    # Total ops: 16
+
+    # Intermediate terms (3)
+    _x2 = mu - 1
+    _x0 = (_x2*_x2)
     _x1 = (flint.arb(1)/2)*flint.arb(2).sqrt()
 
     # Output terms
@@ -110,11 +167,21 @@ def prop1_upper_scaled_cube(mu):
     )
 
 
-def corollary_q_scaled_cube(mu):
+def corollary_q_scaled_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(a, b) = (p_min, p_max)/(1 - mu) of the cube of the Corollary for mu >= mu* (rho_min the Q- bound of (36b)).
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        (a, b): the cube's ends divided by 1 - mu, in units of L
     """
-    # Intermediate terms (3)
-    _x0 = ((mu - 1)*(mu - 1))
+
+    # Total ops: 24
+
+    # Intermediate terms (4)
+    _x3 = mu - 1
+    _x0 = (_x3*_x3)
     _x1 = (flint.arb(1)/2)*flint.arb(2).sqrt()
     _x2 = _x0 + 2
 
@@ -125,9 +192,18 @@ def corollary_q_scaled_cube(mu):
     )
 
 
-def corollary_r_scaled_cube(mu):
+def corollary_r_scaled_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(a, b) = (p_min, p_max)/(1 - mu) of the cube of the Corollary for mu <= mu* (rho_min the R- bound of (36b)).
+
+    Args:
+        mu: the bound mu of the transmission factors, 0 < mu < 1
+
+    Returns:
+        (a, b): the cube's ends divided by 1 - mu, in units of L
     """
+
+    # Total ops: 31
+
     # Intermediate terms (4)
     _x0 = mu - 1
     _x1 = (_x0*_x0)
@@ -141,18 +217,37 @@ def corollary_r_scaled_cube(mu):
     )
 
 
-def transmission_factor(x):
+def transmission_factor(x: Ball) -> Ball:
     """The transmission factor of an eigenvalue x of M = J^-1 J^-T: 1/sqrt(x) (Section 4.3, claim sec4.3-transmission-factors).
+
+    Args:
+        x: an eigenvalue of M = J^-1 J^-T, x > 0
+
+    Returns:
+        the transmission factor 1/sqrt(x)
     """
+
+    # Total ops: 3
+
     # Intermediate terms (0)
 
     # Output terms
     return 1/x.sqrt()
 
 
-def joint_value(px, w2):
+def joint_value(px: Ball, w2: Ball) -> Ball:
     """rho_x of eq. (3), branch s = +1, L = 1, with w2 = 1 - p_y^2 - p_z^2 (>= 0).
+
+    Args:
+        px: the tool point's coordinate p_x, in units of L
+        w2: 1 - p_y^2 - p_z^2 >= 0 (the squared axial part (rho_x - p_x)^2)
+
+    Returns:
+        the joint value rho_x, in units of L
     """
+
+    # Total ops: 3
+
     # Intermediate terms (0)
 
     # Output terms
