@@ -23,7 +23,8 @@ DOMAIN_RESTRICTED = "domain-restricted"
 NOT_REPRODUCED = "not-reproduced"
 PENDING = "pending"
 DEFINITION = "definition"  # the paper defines, nothing to check: never counted as confirmed
-VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, DEFINITION)
+UNDECIDED = "undecided"  # a certificate proved part of the statement and left the rest neither proved nor refuted
+VERDICTS = (CONFIRMED, ERRATUM, DOMAIN_RESTRICTED, NOT_REPRODUCED, PENDING, DEFINITION, UNDECIDED)
 METHODS = ("symbolic", "numeric", "certified", "definition")
 
 NUMERIC_DIGITS = 50
@@ -58,6 +59,8 @@ class Claim:
             raise ValueError(f"{self.id}: an erratum needs its corrected form")
         if self.verdict == DOMAIN_RESTRICTED and not self.domain:
             raise ValueError(f"{self.id}: a domain-restricted claim needs its domain")
+        if self.verdict == UNDECIDED and not self.domain:
+            raise ValueError(f"{self.id}: an undecided claim needs the domain where it is proved")
         if (self.verdict == DEFINITION) != (self.method == "definition"):
             raise ValueError(f"{self.id}: a definition has verdict and method 'definition', and only a definition has")
 
@@ -187,16 +190,20 @@ def verdict_from(
     evidence: str,
     holds_on: str | None = None,
     corrected: Statement | None = None,
+    proved_on: str | None = None,
 ) -> Claim:
     """Claim for a statement checked by a computation done by the caller.
 
     `holds` is that computation's outcome for the statement as printed. When it does
     not hold but does on a smaller domain `holds_on`, the verdict is domain-restricted;
-    when it does not hold and `corrected` gives the true statement, an erratum;
-    otherwise not-reproduced.
+    when a certificate proved it on `proved_on` and left the rest undecided (neither
+    proved nor refuted), undecided; when it does not hold and `corrected` gives the
+    true statement, an erratum; otherwise not-reproduced.
     """
     if holds:
         verdict = CONFIRMED
+    elif proved_on:
+        verdict = UNDECIDED
     elif holds_on:
         verdict = DOMAIN_RESTRICTED
     elif corrected is not None and text(corrected):
@@ -213,7 +220,7 @@ def verdict_from(
         verdict=verdict,
         evidence=evidence,
         corrected=None if holds or corrected is None else text(corrected) or None,
-        domain=None if holds else holds_on,
+        domain=None if holds else proved_on or holds_on,
         paper_math=parts(paper),
         derived_math=parts(derived),
         corrected_math=None if holds or corrected is None else parts(corrected),

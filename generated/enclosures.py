@@ -16,26 +16,23 @@ def assembly_margin(rx: Ball, ry: Ball, rz: Ball) -> Ball:
     The functions of joint values below take s = sqrt(assembly_margin(rx, ry, rz)) as their last argument.
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
-    # Total ops: 24
+    # Total ops: 13
 
-    # Intermediate terms (6)
+    # Intermediate terms (3)
     _x0 = (rx*rx)
-    _x1 = 1/_x0
-    _x2 = (ry*ry)
-    _x3 = 1/_x2
-    _x4 = (rz*rz)
-    _x5 = 1/_x4
+    _x1 = (ry*ry)
+    _x2 = (rz*rz)
 
     # Output terms
-    return -_x0*_x3 - _x0*_x5 - _x1*_x2 - _x1*_x4 + 4*_x1 - _x2*_x5 - _x3*_x4 + 4*_x3 + 4*_x5 - 2
+    return -(1/_x2 + 1/_x1 + 1/_x0)*(_x0 + _x1 + _x2 - 4) + 1
 
 
 def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball, Ball]:
@@ -43,13 +40,13 @@ def direct_kinematics(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball, Ball
     t = -(1 + s)/(2 sum rho_k^-2), s = sqrt(assembly_margin).
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
-        s: sqrt(assembly_margin(rx, ry, rz)), >= 0
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 22
@@ -69,13 +66,13 @@ def axial_parts_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[Ball
     """(p_i - rho_i) at the joint values rho (eq. 4, m = -1): negative, zero only on a serial singularity.
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
-        s: sqrt(assembly_margin(rx, ry, rz)), >= 0
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 25
@@ -95,13 +92,13 @@ def gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tuple[Ball,
     """M = J^-1 J^-T = D_u K D_u at the joint values rho (eqs. 4, 5; m = -1, L = 1).
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
-        s: sqrt(assembly_margin(rx, ry, rz)), >= 0
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 43
@@ -136,13 +133,13 @@ def inverse_gram_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> tuple[tup
     """N = J^T J = D_w adj(K) D_w / det K at the joint values rho (eqs. 4, 5; m = -1, L = 1).
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
-        s: sqrt(assembly_margin(rx, ry, rz)), >= 0
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
     # Total ops: 92
@@ -184,13 +181,13 @@ def inverse_jacobian_det_from_joints(rx: Ball, ry: Ball, rz: Ball, s: Ball) -> B
     """det J^-1 (eq. 6) at the joint values rho (eq. 4, m = -1, L = 1).
 
     Args:
-        rx: the joint value rho_x, in units of L
-        ry: the joint value rho_y, in units of L
-        rz: the joint value rho_z, in units of L
-        s: sqrt(assembly_margin(rx, ry, rz)), >= 0
+        rx: joint value rho_x (L = 1)
+        ry: joint value rho_y
+        rz: joint value rho_z
+        s: sqrt(assembly_margin(rx, ry, rz)), which selects the mode m = -1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 38
@@ -211,12 +208,12 @@ def axial_squares_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[Ball, Ball, 
     """(rho_i - p_i)^2 = 1 - p_j^2 - p_k^2 of eq. (3), L = 1: positive off the serial singularities.
 
     Args:
-        px: the tool point's coordinate p_x, in units of L
-        py: the tool point's coordinate p_y, in units of L
-        pz: the tool point's coordinate p_z, in units of L
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 10
@@ -238,44 +235,36 @@ def gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, ...], ...
     """M = J^-1 J^-T = D_u K D_u at the tool point p (eqs. 3, 5; s = +1, L = 1).
 
     Args:
-        px: the tool point's coordinate p_x, in units of L
-        py: the tool point's coordinate p_y, in units of L
-        pz: the tool point's coordinate p_z, in units of L
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
-    # Total ops: 49
+    # Total ops: 44
 
-    # Intermediate terms (21)
+    # Intermediate terms (13)
     _x0 = (py*py)
-    _x1 = (pz*pz) - 1
-    _x2 = _x0 + _x1
-    _x3 = (px*px)
-    _x4 = _x1 + _x3
-    _x5 = (-_x4).sqrt()
-    _x6 = 1/_x5
-    _x7 = (-_x2).sqrt()
-    _x8 = 1/_x7
-    _x18 = _x5 + py
-    _x9 = (flint.arb(1)/2)*(_x18*_x18)
-    _x19 = _x7 + px
-    _x10 = (flint.arb(1)/2)*(_x19*_x19) - 1
-    _x11 = -_x6*_x8*(_x10 + _x9)
-    _x12 = _x0 + _x3 - 1
-    _x13 = (-_x12).sqrt()
-    _x14 = 1/_x13
-    _x20 = _x13 + pz
-    _x15 = (flint.arb(1)/2)*(_x20*_x20)
-    _x16 = -_x14*_x8*(_x10 + _x15)
-    _x17 = -_x14*_x6*(_x15 + _x9 - 1)
+    _x1 = (pz*pz)
+    _x2 = _x1 - 1
+    _x3 = _x0 + _x2
+    _x4 = (px*px)
+    _x5 = _x2 + _x4
+    _x6 = 1/(-_x5).sqrt()
+    _x7 = 1/(-_x3).sqrt()
+    _x8 = _x1*_x6*_x7 - _x6*px - _x7*py
+    _x9 = _x0 + _x4 - 1
+    _x10 = 1/(-_x9).sqrt()
+    _x11 = _x0*_x10*_x7 - _x10*px - _x7*pz
+    _x12 = _x10*_x4*_x6 - _x10*py - _x6*pz
 
     # Output terms
     return (
-        (-1/_x2, _x11, _x16),
-        (_x11, -1/_x4, _x17),
-        (_x16, _x17, -1/_x12),
+        (-1/_x3, _x8, _x11),
+        (_x8, -1/_x5, _x12),
+        (_x11, _x12, -1/_x9),
     )
 
 
@@ -283,54 +272,78 @@ def inverse_gram_from_point(px: Ball, py: Ball, pz: Ball) -> tuple[tuple[Ball, .
     """N = J^T J = D_w adj(K) D_w / det K at the tool point p (eqs. 3, 5; s = +1, L = 1).
 
     Args:
-        px: the tool point's coordinate p_x, in units of L
-        py: the tool point's coordinate p_y, in units of L
-        pz: the tool point's coordinate p_z, in units of L
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 x 3 matrix, as a tuple of rows, enclosed like the arguments
     """
 
-    # Total ops: 89
+    # Total ops: 192
 
-    # Intermediate terms (31)
+    # Intermediate terms (55)
     _x0 = (py*py)
-    _x1 = (pz*pz) - 1
-    _x2 = _x0 + _x1
-    _x3 = (px*px)
-    _x4 = _x1 + _x3
-    _x5 = (-_x4).sqrt()
-    _x6 = _x5 + py
-    _x7 = (_x6*_x6)
-    _x8 = _x0 + _x3 - 1
-    _x9 = (-_x8).sqrt()
-    _x10 = _x9 + pz
-    _x11 = (_x10*_x10)
-    _x12 = _x11*_x7
-    _x13 = (flint.arb(1)/4)*(_x11*_x11)
-    _x14 = -_x11 + _x13
-    _x15 = (flint.arb(1)/4)*(_x7*_x7)
-    _x16 = _x15 - _x7
-    _x17 = (-_x2).sqrt()
-    _x18 = _x17 + px
-    _x19 = (_x18*_x18)
-    _x20 = _x19*_x7
-    _x21 = _x11*_x19
-    _x22 = (flint.arb(1)/4)*(_x19*_x19)
-    _x23 = (flint.arb(1)/2)*_x20
-    _x24 = 1/(_x11*_x15 + _x11*_x22 + _x11*_x23 - _x12 + _x13*_x19 + _x13*_x7 + _x15*_x19 - _x20 - _x21 + _x22*_x7)
-    _x25 = (flint.arb(1)/4)*_x12 + (flint.arb(1)/4)*_x20 + (flint.arb(1)/4)*_x21
-    _x26 = _x17*_x24
-    _x27 = -_x26*_x5*(_x14 + _x25)
-    _x28 = -_x26*_x9*(_x16 + _x25)
-    _x29 = -_x19 + _x22
-    _x30 = -_x24*_x5*_x9*(_x25 + _x29)
+    _x1 = (pz*pz)
+    _x2 = _x1 - 1
+    _x3 = _x0 + _x2
+    _x5 = -_x0
+    _x6 = -_x1
+    _x7 = 2*_x0
+    _x8 = (px*px)
+    _x4 = (_x8*_x8)
+    _x9 = 2*_x8
+    _x10 = _x2 + _x8
+    _x11 = (-_x10).sqrt()
+    _x12 = _x11*py
+    _x13 = _x12*_x9
+    _x14 = _x0 + _x8 - 1
+    _x15 = (-_x14).sqrt()
+    _x16 = _x15*pz
+    _x17 = _x0*_x8
+    _x18 = _x1*_x8
+    _x19 = _x17 + _x18
+    _x20 = _x12*_x16
+    _x21 = 1 - 2*_x20
+    _x22 = (-_x3).sqrt()
+    _x23 = _x22*px
+    _x24 = _x16*_x23
+    _x25 = -2*_x24
+    _x26 = _x12*_x23
+    _x27 = -2*_x26
+    _x28 = (_x0*_x0)
+    _x29 = (_x1*_x1)
+    _x30 = 2*_x1
+    _x31 = 4*_x17
+    _x32 = 4*_x18
+    _x33 = _x0*_x1
+    _x34 = 4*_x33
+    _x35 = _x0*_x11*py
+    _x36 = 2*_x23
+    _x37 = _x1*_x15*pz
+    _x38 = _x22*_x8*px
+    _x39 = 2*_x12
+    _x40 = 2*_x16
+    _x41 = 1/(_x12*_x32 + _x13*_x16 - 4*_x16*_x26 + _x16*_x31 + _x21 + _x23*_x34 + _x24*_x7 + _x25 + _x26*_x30 + _x27 - _x28*_x30 - _x28*_x9 + _x28 - _x29*_x7 - _x29*_x9 + _x29 - _x30*_x4 - _x30 + _x31 + _x32 + _x33*_x9 + _x34 + _x35*_x36 + _x35*_x40 + _x36*_x37 + _x37*_x39 + _x38*_x39 + _x38*_x40 - _x4*_x7 + _x4 - _x7 - _x9)
+    _x42 = _x18 + _x33
+    _x43 = -_x26
+    _x44 = -_x24
+    _x45 = -_x20
+    _x46 = -_x23 + _x38 + _x43 + _x44 + _x45
+    _x47 = -_x12 + _x35
+    _x48 = _x22*_x41
+    _x49 = -_x11*_x48*(_x0*_x16 + _x16*_x8 - _x17 + _x42 + _x46 + _x47)
+    _x50 = _x17 + _x33
+    _x51 = -_x16 + _x37
+    _x52 = -_x15*_x48*(_x1*_x12 + _x12*_x8 - _x18 + _x46 + _x50 + _x51)
+    _x53 = 1 - _x8
+    _x54 = -_x11*_x15*_x41*(_x0*_x23 + _x1*_x23 + _x19 - _x33 + _x43 + _x44 + _x45 + _x47 + _x51)
 
     # Output terms
     return (
-        (-_x2*_x24*((flint.arb(1)/2)*_x12 + _x14 + _x16), _x27, _x28),
-        (_x27, -_x24*_x4*(_x14 + (flint.arb(1)/2)*_x21 + _x29), _x30),
-        (_x28, _x30, -_x24*_x8*(_x16 + _x23 + _x29)),
+        (-_x3*_x41*(_x1*_x7 + _x13 + _x16*_x9 + _x19 + _x21 - _x4 + _x5 + _x6), _x49, _x52),
+        (_x49, -_x10*_x41*(_x1*_x9 + _x16*_x7 + _x23*_x7 + _x25 - _x28 + _x50 + _x53 + _x6), _x54),
+        (_x52, _x54, -_x14*_x41*(_x0*_x9 + _x12*_x30 + _x23*_x30 + _x27 - _x29 + _x42 + _x5 + _x53)),
     )
 
 
@@ -338,12 +351,12 @@ def inverse_jacobian_det_from_point(px: Ball, py: Ball, pz: Ball) -> Ball:
     """det J^-1 (eq. 6) at the tool point p (eq. 3, s = +1, L = 1).
 
     Args:
-        px: the tool point's coordinate p_x, in units of L
-        py: the tool point's coordinate p_y, in units of L
-        pz: the tool point's coordinate p_z, in units of L
+        px: tool point coordinate p_x (L = 1)
+        py: tool point coordinate p_y
+        pz: tool point coordinate p_z
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 33
@@ -368,10 +381,10 @@ def qaxis_singular_values_from_rho(rho: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point with joint values (rho, rho, rho), eq. (7), L = 1.
 
     Args:
-        rho: the joint value of the Q-axis point, in units of L
+        rho: the joint value of the Q-axis point (rho, rho, rho) (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -392,10 +405,10 @@ def qaxis_singular_values_from_point(p: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values (1 + 2chi, 1 - chi, 1 - chi) of J^-1 at the Q-axis point (p, p, p), eq. (7), L = 1.
 
     Args:
-        p: the coordinate of the Q-axis point (p, p, p), in units of L
+        p: the coordinate of the Q-axis point (p, p, p) (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 9
@@ -416,10 +429,10 @@ def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the S- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 20
@@ -440,13 +453,14 @@ def s_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 
 
 def s_point_largest_singular_value(r: Ball) -> Ball:
-    """The largest of s_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of s_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 16
@@ -465,10 +479,10 @@ def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the R- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 67
@@ -499,13 +513,14 @@ def r_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 
 
 def r_point_largest_singular_value(r: Ball) -> Ball:
-    """The largest of r_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of r_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 59
@@ -530,10 +545,10 @@ def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
     """Singular values of J^-1 at the Q- point whose x joint is at the limit r (Section 5.1), L = 1.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 3 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -552,13 +567,14 @@ def q_point_singular_values(r: Ball) -> tuple[Ball, Ball, Ball]:
 
 
 def q_point_largest_singular_value(r: Ball) -> Ball:
-    """The largest of q_point_singular_values(r) (chosen at r = 1/5; certify checks it where it is used).
+    """The largest of q_point_singular_values(r), chosen and signed at r = 1/5 (certify checks
+    both where it uses it).
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -574,10 +590,10 @@ def r_point_other_joint(r: Ball) -> Ball:
     """The third joint value rho_2 of the R- point, eq. (20), L = 1.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 7
@@ -592,10 +608,10 @@ def s_point_other_joint(r: Ball) -> Ball:
     """The other two joint values rho_2 of the S- point, eq. (24), L = 1.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 5
@@ -611,10 +627,10 @@ def symmetric_rho_max(mu: Ball) -> Ball:
     """Upper joint limit of the symmetric bounds [mu, 1/mu] over W_rho, the Q+ bound (36a).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 12
@@ -630,10 +646,10 @@ def symmetric_rho_min_q(mu: Ball) -> Ball:
     """Lower joint limit from Q- for [mu, 1/mu] over W_rho, the Q- bound of (36b).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -649,10 +665,10 @@ def symmetric_rho_min_r(mu: Ball) -> Ball:
     """Lower joint limit from R- for [mu, 1/mu] over W_rho, the R- bound of (36b).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 6
@@ -668,10 +684,10 @@ def mu_star_equation(mu: Ball) -> Ball:
     """Q- bound minus R- bound of (36b): mu* is its root in (1/3, 1), positive above it.
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 19
@@ -688,10 +704,10 @@ def rho_sr_equation(r: Ball) -> Ball:
     """Largest singular value at S- minus that at R-: rho_SR is its root (27).
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 76
@@ -720,10 +736,10 @@ def rho_rq_equation(r: Ball) -> Ball:
     """Largest singular value at R- minus that at Q-: rho_RQ is its root (27).
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 73
@@ -750,10 +766,10 @@ def strategy1_equation(mu: Ball) -> Ball:
     """1 + p(Q+) - sqrt(3/2), chi(Q+) = (mu - 1)/2: strategy 1's rho_max minus the singular sqrt(3/2) (Section 5.3).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 13
@@ -769,10 +785,10 @@ def s_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the S- point of joint limit r: 1/s_point_largest_singular_value.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 17
@@ -791,10 +807,10 @@ def r_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the R- point of joint limit r: 1/r_point_largest_singular_value.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 58
@@ -819,10 +835,10 @@ def q_point_smallest_factor(r: Ball) -> Ball:
     """The smallest transmission factor at the Q- point of joint limit r: 1/q_point_largest_singular_value.
 
     Args:
-        r: the joint limit of the critical point, in units of L
+        r: the joint limit at which the point's x joint lies (L = 1)
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the value, enclosed like the arguments
     """
 
     # Total ops: 15
@@ -838,10 +854,10 @@ def prop1_upper_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-upper (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 18
@@ -861,10 +877,10 @@ def prop1_lower_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch prop1-lower (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 14
@@ -884,10 +900,10 @@ def corollary_q_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-q (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 30
@@ -910,10 +926,10 @@ def corollary_r_cube(mu: Ball) -> tuple[Ball, Ball]:
     """(p_min, p_max) of the cube, branch corollary-r (strategy_cubes in derivations/enclosures.py).
 
     Args:
-        mu: the bound mu of the transmission factors, 0 < mu < 1
+        mu: the transmission bound mu of [mu, 1/mu], 0 < mu < 1
 
     Returns:
-        a ball (or a model, as the arguments) enclosing the value above; a tuple of them for several values, of rows for a matrix
+        the 2 values, as a tuple, enclosed like the arguments
     """
 
     # Total ops: 26

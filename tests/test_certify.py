@@ -10,6 +10,7 @@ import mpmath
 import pytest
 
 from orthoglide_sym import certify
+from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 from orthoglide_sym.constants import value
 
@@ -72,4 +73,29 @@ def test_singularity_certificate_finds_the_singular_set_left_by_the_software_lim
     report = certify.certify_singularity_free("mu 1/4", Fraction(lo), Fraction(hi), limit)
     assert not report.regular and report.singular_point is not None
     point = [Fraction(v) for v in report.singular_point]
-    assert sum(point) <= limit
+    assert sum(point) <= limit and all(Fraction(lo) <= v <= Fraction(hi) for v in point)  # a point of the set itself
+
+
+def test_recorded_claims_say_undecided_for_boxes_neither_proved_nor_refuted():
+    """Undecided boxes make a proposition's verdict undecided (not domain-restricted, which reads as refuted there)."""
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    for kind in cli_certify.PROPOSITIONS:
+        c, stored = claims[kind], STORED[kind]
+        if stored["undecided"]:
+            assert c["verdict"] == "undecided" and "undecided boxes" in c["domain"]
+        assert c["verdict"] != "domain-restricted"
+
+
+def test_constants_evidence_states_the_recorded_decimals():
+    from orthoglide_sym.certify.balls import DECIMALS
+
+    claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
+    assert f"rounded outward to {DECIMALS} decimals" in claims["constants-certified"]["evidence"]
+    assert all(len(v["lower"].split(".")[1]) == DECIMALS for v in STORED["constants"].values())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind", ["prop1", "corollary", "prop2"])
+def test_proposition_certificates_reproduce_the_record(kind):
+    fresh = cli_certify.record(kind)[0][kind]
+    assert fresh == STORED[kind]

@@ -78,6 +78,9 @@ BRANCHES = {
     ),
 }
 SYMMETRY = "permutations of the axes (claim certificate-symmetry): the leaves cover t_x <= t_y <= t_z"
+AXES = 3
+MU_WEIGHT = 4.0  # when a model fails: a box's mu side counts this many times its width in the choice of the side to bisect
+VECTOR_DENOMINATOR = 1 << 20  # the counterexample's direction x, rounded to rationals of this denominator
 FAILURES = (ArithmeticError, ValueError)  # Undefined, ZeroDivisionError, a series denominator holding 0: the test fails
 
 
@@ -136,7 +139,7 @@ def branch(kind: str, mu: tuple[Fraction, Fraction]) -> str | None:
     return "corollary_q" if sign > 0 else "corollary_r" if sign < 0 else "sliver"
 
 
-STAR_BITS = 60  # the thin cell around mu*: its certified enclosure widened to multiples of 2^-60
+STAR_SCALE = 1 << 60  # the thin cell around mu*: its certified enclosure widened to multiples of 2^-60
 STAR_BRACKET = (Fraction(1, 2), Fraction(9, 16))  # dyadic cuts around mu*: the long end points of its cell stay in between
 
 
@@ -150,9 +153,8 @@ def cells(kind: str, mu_range: tuple[Fraction, Fraction]) -> list[tuple[Fraction
         from .constants import enclose_constants
 
         star = enclose_constants()["mu_star"]
-        scale = 2**STAR_BITS
         low, high = Fraction(star.lower), Fraction(star.upper)
-        cuts |= {Fraction(math.floor(low * scale), scale), Fraction(math.ceil(high * scale), scale), *STAR_BRACKET}
+        cuts |= {Fraction(math.floor(low * STAR_SCALE), STAR_SCALE), Fraction(math.ceil(high * STAR_SCALE), STAR_SCALE), *STAR_BRACKET}
     ordered = sorted(c for c in cuts if lo <= c <= hi)
     return list(zip(ordered, ordered[1:]))
 
@@ -284,7 +286,7 @@ def _critical_block(name: str, side: str, box: Box, at_vertex: int | None) -> in
     """1 if the diagonal direction carries the smallest eigenvalue at the box centre (or at its vertex), else 2."""
     centre = list(box.centre())
     if at_vertex is not None:
-        centre[1:] = [Fraction(at_vertex)] * 3
+        centre[1:] = [Fraction(at_vertex)] * AXES
     b = _congruent(_matrix(name, side, box, [exact_ball(c) for c in centre]))
     return 1 if float(b[0][0].mid()) < float((b[1][1] + b[2][2]).mid()) / 2 else 2
 
@@ -295,7 +297,7 @@ def _weights(name: str, side: str, box: Box) -> list[float]:
         with precision(PREC):
             model = taylor_model(lambda x: _rows(_matrix(name, side, box, x)), box)
     except FAILURES:
-        return [4.0 * float(box.width(0))] + [float(box.width(k)) for k in (1, 2, 3)]
+        return [MU_WEIGHT * float(box.width(0))] + [float(box.width(k)) for k in (1, 2, 3)]
     h = box.half_widths()
     out = [0.0] * box.dimension
     for k, slope in model.slopes.items():
@@ -347,12 +349,13 @@ def _refute(kind: str, box: Box) -> dict[str, Any] | None:
             entries = _matrix(name, side, Box(((centre[0], centre[0]),) + box.bounds[1:]), point)
         except FAILURES:
             continue
-        values, vectors = np.linalg.eigh(np.array([[float(entries[3 * i + j].mid()) for j in range(3)] for i in range(3)]))
+        rows = _rows(entries)
+        values, vectors = np.linalg.eigh(np.array([[float(e.mid()) for e in row] for row in rows]))
         if values[0] >= 0:
             continue
-        x = [Fraction(float(c)).limit_denominator(2**20) for c in vectors[:, 0]]
+        x = [Fraction(float(c)).limit_denominator(VECTOR_DENOMINATOR) for c in vectors[:, 0]]
         xa = [exact_ball(c) for c in x]
-        quadratic = sum((xa[i] * entries[3 * i + j] * xa[j] for i in range(3) for j in range(3)), flint.arb(0))
+        quadratic = sum((xa[i] * rows[i][j] * xa[j] for i in range(AXES) for j in range(AXES)), flint.arb(0))
         if not quadratic < 0:
             continue
         a, b = _cube_ends(name, point[0], (centre[0], centre[0]))
@@ -375,7 +378,7 @@ def _close(kind: str, box: Box) -> tuple[str | None, list[float]]:
     name = branch(kind, box.bounds[0])
     if name is None:
         raise AssertionError("a cell across mu = 1/2")
-    names, weights = [], [0.0] * 4
+    names, weights = [], [0.0] * box.dimension
     for side in SIDES:
         test, w = _close_side(name, side, box)
         if test is None:

@@ -1,5 +1,6 @@
 """`orthoglide certify`: rigorous enclosures of the constants, certificates of Propositions 1-2 and the Corollary,
-the prototype's joint-space singularity-freeness; `--check FILE` re-verifies a recorded certificate."""
+the prototype's joint-space singularities, and the certified extremes of Section 5.2 that settle (27) and its
+branch conditions; `--check FILE` re-verifies a recorded certificate of the propositions."""
 
 from __future__ import annotations
 
@@ -20,7 +21,14 @@ from ..validate import show
 from .support import command, output_file, runs
 
 PROPOSITIONS = ("prop1", "corollary", "prop2")
-WHAT = ("constants", *PROPOSITIONS, "singularity", "all")
+WHAT = ("constants", *PROPOSITIONS, "singularity", "sections", "all")
+
+
+def plural(n: int, word: str) -> str:
+    """'1 box', '2 boxes', 'no box'."""
+    if n == 0:
+        return f"no {word}"
+    return f"{n} {word}" if n == 1 else f"{n} {word}es" if word.endswith("x") else f"{n} {word}s"
 
 
 def _proposition(kind: str, mu_range: tuple[Fraction, Fraction], quiet: bool) -> tuple[dict[str, Any], certify.Search]:
@@ -46,15 +54,24 @@ def record(what: str, quiet: bool = True, mu_range: tuple[Fraction, Fraction] | 
         if what in (kind, "all"):
             out[kind], search = _proposition(kind, mu_range or certify.DOMAIN, quiet)
             searches.append((kind, search))
+    if what in ("sections", "all"):
+        from ..certify.sections import record_sections
+
+        out.update(record_sections(progress=bar("sections 5.2-5.3", quiet)))
     return out, searches
 
 
+def _point(values: list[str]) -> str:
+    return "(" + ", ".join(f"{float(Fraction(v)):.6f}" for v in values) + ")"
+
+
 def _singularity_outcome(r: dict[str, Any]) -> str:
+    boxes = plural(r["boxes_processed"], "box")
     if r["regular"]:
-        return "singularity-free (certified)"
+        return f"free of parallel and serial singularities, proved on {boxes}"
     if r["singular_point"]:
-        return "singular: G > 1 at rho = (" + ", ".join(f"{float(Fraction(v)):.6f}" for v in r["singular_point"]) + ")"
-    return f"undecided ({r['undecided']} boxes at the smallest size)"
+        return f"singular: the assembly margin of eq. (4) is negative at rho = {_point(r['singular_point'])}, a point of the set ({boxes})"
+    return f"undecided: {plural(r['undecided'], 'box')} at the smallest size neither proved nor refuted ({boxes})"
 
 
 def _summary(kind: str, section: dict[str, Any], seconds: float) -> str:
@@ -64,6 +81,32 @@ def _summary(kind: str, section: dict[str, Any], seconds: float) -> str:
         f"{kind}: mu in [{lo}, {hi}]: {section['certified']} leaves ({tests}), {len(section['undecided'])} undecided, "
         f"{len(section['refuted'])} refuted; {section['boxes_processed']} boxes, depth {section['depth']}; {seconds:.1f} s"
     )
+
+
+def prose(data: dict[str, Any], searches: list[tuple[str, certify.Search]]) -> str:
+    """The text output: one sentence or paragraph per result."""
+    lines = []
+    for name, e in data.get("constants", {}).items():
+        lines.append(f"{name} lies in [{e['lower']}, {e['upper']}] (width {e['width']}): {e['method']}.")
+    for r in data.get("singularity", []):
+        lines.append(f"The joint space of {r['label']} is {_singularity_outcome(r)}.")
+    lines += [_summary(kind, data[kind], search.seconds) for kind, search in searches]
+    if "sections" in data:
+        from ..certify.sections import describe
+
+        lines += describe(data["sections"])
+    return "\n".join(lines)
+
+
+def _existing_record(name: str, target: Any) -> dict[str, Any]:
+    """The record that `--record` with a single `--what` updates (its other entries are kept)."""
+    try:
+        previous = json.loads(target.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        previous = None
+    if not isinstance(previous, dict) or "constants" not in previous:
+        raise InputError(f"--record with a single --what updates an existing certificate record; {show(name)} is not one (use --what all)")
+    return previous
 
 
 def _check(args: argparse.Namespace) -> int:
@@ -117,14 +160,13 @@ def run(args: argparse.Namespace) -> int:
         if args.record is not None or args.what != "all" or args.mu_min is not None or args.mu_max is not None:
             raise InputError("--check verifies a recorded certificate: use it alone (with --json or --quiet at most)")
         return _check(args)
-    if args.record is not None and args.what != "all":
-        raise InputError("--record writes the whole certificate: use it with --what all")
     if args.record == "-" and args.json:
         raise InputError("--record - and --json both print to standard output: give one of them")
     mu_range = _mu_range(args)
     target = None if args.record in (None, "-") else output_file("--record", args.record)
+    previous = {} if target is None or args.what == "all" else _existing_record(args.record, target)
     data, searches = record(args.what, args.quiet, mu_range)
-    certificate = leaves.dumps(data) + "\n"
+    certificate = leaves.dumps({**previous, **data}) + "\n"
     if args.record == "-":
         sys.stdout.write(certificate)
         return 0
@@ -141,13 +183,7 @@ def run(args: argparse.Namespace) -> int:
                 data[kind]["seconds"] = round(search.seconds, 3)
             print(json.dumps(data, indent=2))
         return 0
-    lines = []
-    for name, e in data.get("constants", {}).items():
-        lines.append(f"{name}: [{e['lower']}, {e['upper']}] (width {e['width']})")
-    for r in data.get("singularity", []):
-        lines.append(f"{r['label']}: W_rho {_singularity_outcome(r)}; {r['boxes_processed']} boxes")
-    lines += [_summary(kind, data[kind], search.seconds) for kind, search in searches]
-    print("\n".join(lines))
+    print(prose(data, searches))
     return 0
 
 
@@ -155,21 +191,25 @@ def register(sub: Any) -> None:
     p = command(
         sub,
         "certify",
-        "rigorous enclosures (arb balls): the constants, Propositions 1-2, the Corollary, the prototype's singularity-freeness",
+        "rigorous enclosures (arb balls): the constants, Propositions 1-2, the Corollary, the prototype's singularities, "
+        "and the certified extremes of Section 5.2 that settle (27) and its branch conditions (sections)",
         units="joint values in units of L (L = 1); the prototype's joint spaces as designed for mu = 0.5",
         examples=[
             "certify --what constants",
             "certify --what prop1 --mu-min 0.3 --mu-max 0.95 --json",
             "certify --record derivations/certificates.json",
             "certify --check derivations/certificates.json",
+            "certify --what sections --record derivations/certificates.json",
         ],
     )
-    p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all)")
+    p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all; sections: the switch points of (27), "
+                   "the branch conditions and the grid of certified indices, tens of minutes)")
     p.add_argument("--mu-min", metavar="A", help="with --what prop1, corollary or prop2: the lower end of mu (a number or p/q)")
     p.add_argument("--mu-max", metavar="B", help="with --what prop1, corollary or prop2: the upper end of mu")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
-                   "replaced whole); '-' prints it instead of the summary")
+                   "replaced whole; with a single --what, that entry of the existing record FILE is replaced); '-' prints it instead "
+                   "of the summary")
     p.add_argument("--check", metavar="FILE", help="re-verify the certificates recorded in FILE without searching: exit 0 if all hold, 1 if not")
     runs(p, run)
