@@ -16,8 +16,9 @@ The problems (L = 1):
    intervals of mu; it proves more than the point). Codac: SIVIA over t in [0, 1]^3, p = a + t (b - a) with
    [a, b]^3 the cube (`derivations.enclosures.strategy_cubes`), of the six inequalities our certificate proves:
    the leading principal minors of M - mu^2 I and mu^-2 I - M are positive, M = J^-1 J^-T at the point p
-   (`derivations.enclosures.gram_structure`, `point_pose`). The bounds are attained at Q+ and Q-, so neither
-   tool can decide the boxes at those vertices: coverage is the volume fraction proved.
+   (`derivations.enclosures.gram_structure`, `point_pose`). The bounds are attained at Q+ and Q-, so no strict
+   test decides the boxes at those vertices: ours closes them by expansions from the vertex (the test `vertex1`,
+   `vertex2` of its leaves), Codac's coverage is the volume fraction it proves.
 3. The global mu_min over W_rho = [0.2397, 1.2]^3, where the minimiser of (27) switches between the R- point (an
    interior point of an edge of W_rho) and the Q- vertex (the printed rho_RQ = 0.2240 is off, claim eq27): an
    enclosure of width WIDTH. Ours: `certify.extremes.certified_extreme` (what `orthoglide indices --certify` runs
@@ -65,7 +66,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # the derivations, from a source checkout
 
 from orthoglide_sym import certify  # noqa: E402
-from orthoglide_sym.certify.transmission import MAX_DEPTH_LIMIT  # noqa: E402
+from orthoglide_sym.certify.transmission import MAX_DEPTH, MAX_DEPTH_LIMIT  # noqa: E402
 from orthoglide_sym.design import criterion, unit_limits  # noqa: E402
 
 
@@ -407,16 +408,16 @@ def ours_problem_1() -> list[Row]:
     return rows
 
 
-def ours_problem_2(depth: int = certify.MAX_DEPTH) -> list[Row]:
+def ours_problem_2(depth: int = MAX_DEPTH) -> list[Row]:
     rows = []
     for mu in MUS:
-        search, seconds = timed(lambda mu=mu: certify.certify_transmission("prop1", (mu - MU_HALF_WIDTH, mu + MU_HALF_WIDTH), cells=1, max_depth=depth))
-        left = len(search.relaxed) + len(search.undecided)
-        undecided = min(1.0, 6 * left / 2**search.max_depth)  # at most (module docstring)
+        search, seconds = timed(lambda mu=mu: certify.certify_transmission("prop1", (mu - MU_HALF_WIDTH, mu + MU_HALF_WIDTH), max_depth=depth))
+        left = len(search.undecided)
+        undecided = min(1.0, 6 * left / 2**depth)  # at most (module docstring)
         verdict = "refuted" if search.refuted else "partial" if left else "holds"
-        near = ", ".join(f"t = {k}: {n}" for k, n in sorted(search.near.items()))
+        tests = ", ".join(f"{k} {n}" for k, n in search.tally().items())
         rows.append(Row(problem_2_name(mu), "orthoglide", search.processed, 1.0 - undecided, undecided, seconds, verdict,
-                        f"{left} leaves undecided at depth {search.max_depth} ({near})"))
+                        f"{len(search.leaves)} leaves ({tests}), {left} undecided at depth {depth}"))
     return rows
 
 
@@ -487,8 +488,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true", help="print the rows as a JSON list")
     parser.add_argument("--only", choices=sorted(PROBLEMS), action="append", help="run only this problem (repeatable)")
     parser.add_argument("--budget", type=float, default=BUDGET, help=f"seconds of SIVIA runs per problem on Codac's side (default {BUDGET:g})")
-    parser.add_argument("--depth", type=int, default=certify.MAX_DEPTH, choices=range(1, MAX_DEPTH_LIMIT + 1), metavar="N",
-                        help=f"problem 2: the depth limit of our branch and bound (default {certify.MAX_DEPTH}); Codac is run to the coverage it reaches")
+    parser.add_argument("--depth", type=int, default=MAX_DEPTH, choices=range(1, MAX_DEPTH_LIMIT + 1), metavar="N",
+                        help=f"problem 2: the depth limit of our branch and bound (default {MAX_DEPTH}); Codac is run to the coverage it reaches")
     args = parser.parse_args(argv)
     if codac is None:
         print("Codac is not installed (pip install -e \".[peer]\"): this project's side only, no comparison", file=sys.stderr)

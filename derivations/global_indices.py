@@ -500,8 +500,9 @@ def _curve_claims() -> Iterator[Claim]:
         evidence=(
             f"{ranges.SEARCH} agrees with the larger of the two closed forms (1/smallest singular value at R-, Q+): "
             + "; ".join(rows) + f" (largest relative difference {worst:.3g}); brute force over W_rho in tests/test_indices.py. "
-            "Not certified: (29) ranges over the (rho_min, rho_max) plane, and its maximum over each W_rho is attained at R- or "
-            "Q+, where it is tight, so a certificate needs expansions from those vertices in five variables (two limits, three joints)"
+            "Not certified over the whole (rho_min, rho_max) plane, only at grid points (claim eq29-condition-certified: certified "
+            "global maxima through the switch region): the maximum over each W_rho is attained at R- or Q+, where it is tight, so "
+            "the plane needs expansions from those points in five variables (two limits, three joints)"
         ),
     )
 

@@ -202,7 +202,7 @@ def test_a_long_value_is_cut_in_the_message():
     for argv in (["ik", "9" * 5000, "0", "0"], ["certify", "--what", "x" * 5000], ["ik", "0", "0", "0", "--bogus" + "y" * 5000],
                  ["sensitivity", "--offset", "1", "--joints", "x" * 5000]):
         _, _, err, _ = check(argv)
-        assert len(err) <= 200 and "..." in err, err
+        assert len(err.split(" (choose from ")[0]) <= 200 and "..." in err, err  # argparse's list of the valid choices aside
 
 
 def test_names_are_found_as_words_only():
