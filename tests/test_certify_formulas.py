@@ -35,6 +35,10 @@ ALLOWED = {
     ("matrices", "root_of_margin"): "s = sqrt(assembly margin), the argument the generated joint functions take",
     ("constants", "_newton"): "interval Newton on the generated equations",
     ("intervals", "Interval.sqrt"): "the interval rule of sqrt: monotone, the square roots of the end points",
+    ("gradient", "Gradient.__pow__"): "the forward-mode rule of x^n: d(x^n) = n x^(n-1) dx",
+    ("gradient", "Gradient.sqrt"): "the forward-mode rule of sqrt: d sqrt(v) = dv / (2 sqrt(v))",
+    ("transmission", "_basis"): "the orthonormal basis (1,1,1)/sqrt3, (1,-1,0)/sqrt2, (1,1,-2)/sqrt6 in which the Schur complements are taken",
+    ("transmission", "_semidefinite"): "the least eigenvalue of a symmetric 2x2 matrix, (a + d - sqrt((a - d)^2 + 4 b^2))/2, in Weyl's bound",
 }
 
 

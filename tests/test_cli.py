@@ -104,7 +104,7 @@ def test_codegen_refuses_a_folder_in_place_of_a_file_before_writing_any(capsys, 
 
 
 # the examples of the help that write files or take long (report, figures, certify --record, the default volume)
-LONG = ("report", "figures", "--record", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n")
+LONG = ("report", "figures", "--record", "--check", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n")
 
 
 def _help(capsys, *argv):

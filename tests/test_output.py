@@ -27,7 +27,7 @@ COMMAND = [sys.executable, "-m", "orthoglide_sym"]
 _REAL_RECORD = cli_certify.record
 
 
-def _fast_record(what, quiet=True):
+def _fast_record(what, quiet=True, mu_range=None):
     """certify's record of the constants only: the handling of --record is under test, not the proofs."""
     return _REAL_RECORD("constants", quiet)
 
