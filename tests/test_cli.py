@@ -103,8 +103,10 @@ def test_codegen_refuses_a_folder_in_place_of_a_file_before_writing_any(capsys, 
     assert sorted(p.name for p in tmp_path.iterdir()) == ["orthoglide.h"]
 
 
-# the examples of the help that write files or take long (report, figures, certify --record, the default volume)
-LONG = ("report", "figures", "--record", "--check", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n")
+# the examples of the help that write files or take long (report, figures, certify --record, the default volume, all
+# the notebooks: tests/test_notebooks.py runs every one of them, and the example with --only runs here)
+LONG = ("report", "figures", "--record", "--check", "workspace volume --mu-min 0.5 --mu-max 2\n", "workspace volume\n",
+        "notebooks --out executed\n")
 
 
 def _help(capsys, *argv):
