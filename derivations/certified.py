@@ -3,12 +3,13 @@
 The certificates are computed by python-flint's arb ball arithmetic in the runtime
 (`orthoglide certify --record derivations/certificates.json`, several minutes); the derivations only
 read them, so `python -m derivations [--check]` stays fast and never reruns a branch and bound
-(the test suite re-verifies or compares the record). Verdicts are computed here from the
-certificate content: the constants against the derivations' own 75-digit values, the
-propositions from the counts of certified, relaxed, undecided and refuted boxes (undecided boxes
-make the verdict undecided, not domain-restricted: they are neither proved nor refuted), and the
-branch conditions of Section 5.2 by evaluating each printed condition at the certified grid points
-and comparing the branch it picks with where the certified extreme lies.
+(the test suite and CI re-verify the propositions' leaves with `orthoglide certify --check`, and
+compare the rest with reruns). Verdicts are computed here from the certificate content: the
+constants against the derivations' own 75-digit values, the propositions from their leaves and
+their undecided and refuted boxes (undecided boxes make the verdict undecided, not
+domain-restricted: they are neither proved nor refuted), and the branch conditions of Section
+5.2 by evaluating each printed condition at the certified grid points and comparing the branch
+it picks with where the certified extreme lies.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import json
 from collections.abc import Iterator
 from fractions import Fraction
+from functools import cache
 from pathlib import Path
 
 import mpmath
@@ -24,24 +26,67 @@ import sympy as sp
 from . import critical_points as cp
 from . import global_indices as gi
 from . import printed
-from .claims import Claim, verdict_from
+from .claims import CONFIRMED, NOT_REPRODUCED, UNDECIDED, Claim, verdict_from
 
 SOURCE = Path(__file__).resolve().parent / "certificates.json"
 WIDTH = Fraction(1, 10**40)
 RECORD = "orthoglide certify --record derivations/certificates.json"
-TITLES = {
-    "prop1": ("5.3", "Proposition 1 by branch and bound: transmission factors in [mu, 1/mu] over the cube with vertices Q+, Q-"),
-    "corollary": ("5.3", "Corollary by branch and bound: transmission factors in [mu, 1/mu] over the cube with vertices Q*+, Q-"),
+CHECK = "orthoglide certify --check derivations/certificates.json"
+PREMISE = {
+    "prop1": (
+        "the vertex leaves expand from Q+ or Q- and use the hypothesis that the bounds hold there, which the vertices "
+        "of the Q-axis technique meet by construction (claim eq16-range)"
+    ),
+    "corollary": (
+        "the vertex leaves expand from Q- or Q*+ and use the hypothesis that the bounds hold within W_rho(Q+, Q-), "
+        "which holds both (Q*+ lies on the Q-axis between Q- and Q+)"
+    ),
+    "prop2": "the lemma leaves use the closed forms rho(Q-) = p(Q-) + sqrt(1 - 2 p(Q-)^2) and rho(Q+) = p(Q*+) + 1 (claim certificate-largest-cube)",
 }
 
 
+@cache
+def _record() -> dict:
+    return json.loads(SOURCE.read_text(encoding="utf-8"))
+
+
 def claims() -> Iterator[Claim]:
-    data = json.loads(SOURCE.read_text(encoding="utf-8"))
+    data = _record()
     yield _constants_claim(data["constants"])
-    for kind in ("prop1", "corollary"):
-        yield _box_claim(kind, data[kind])
     yield _singularity_claim(data["singularity"])
     yield from _section_claims(data["sections"]) if "sections" in data else ()
+
+
+def proposition_claim(kind: str, section: str, title: str, paper: str, sampled_holds: bool, sampled: str) -> Claim:
+    """The claim of Proposition 1, 2 or the Corollary: its certificate (derivations/certificates.json), then the sampling.
+
+    Confirmed, with the domain named, when the certificate covers its mu range with no undecided or refuted box
+    (and the sampling agrees); a certified counterexample makes it not reproduced; undecided boxes make it undecided.
+    """
+    c = _record()[kind]
+    lo, hi = c["mu_range"]
+    domain = f"mu in [{lo}, {hi}] ({float(Fraction(lo)):g} to {float(Fraction(hi)):.7g})"
+    tests = ", ".join(f"{k} {v}" for k, v in c["by_test"].items())
+    complete = c["holds"] and not c["undecided"] and not c["refuted"] and c["certified"] == len(c["leaves"])
+    derived = (
+        f"certified for {domain}: {c['certified']} leaves ({tests}), {len(c['undecided'])} undecided, {len(c['refuted'])} refuted"
+    )
+    evidence = (
+        f"branch and bound ({RECORD}): {c['statement']}; boxes {c['box']}; {c['symmetry']}; "
+        + (f"{c['branches']}; " if "branches" in c else "")
+        + f"{c['boxes_processed']} boxes "
+        f"processed, depth {c['depth']}; every leaf is listed as exact rationals with the test that closed it and is "
+        f"re-verified without searching by {CHECK} (run by the test suite); {PREMISE[kind]}. Second line of evidence: {sampled}"
+    )
+    if c["refuted"]:
+        verdict, where = NOT_REPRODUCED, None
+        evidence += f". Counterexamples: {json.dumps(c['refuted'])[:400]}"
+    elif complete and sampled_holds:
+        verdict, where = CONFIRMED, domain
+    else:
+        verdict, where = UNDECIDED, f"{domain}, except the {len(c['undecided'])} undecided boxes the record lists"
+        evidence += f". Not complete: {len(c['undecided'])} undecided boxes (neither proved nor refuted)"
+    return Claim(id=kind, section=section, title=title, paper=paper, derived=derived, method="certified", verdict=verdict, evidence=evidence, domain=where)
 
 
 def _singularity_claim(reports: list[dict]) -> Claim:
@@ -104,37 +149,6 @@ def _constants_claim(enclosures: dict[str, dict[str, str]]) -> Claim:
         ),
     )
 
-
-def _box_claim(kind: str, c: dict) -> Claim:
-    section, title = TITLES[kind]
-    not_certified = len(c["relaxed"]) + len(c["undecided"])
-    lo, hi = c["mu_range"]
-    eps = c["epsilon"]
-    proved = (
-        f"proved for mu in [{lo}, {hi}] on {c['certified']} boxes of (mu, t); {not_certified} boxes at the smallest size (depth "
-        f"{c['max_depth']}) are undecided, neither proved nor refuted (all listed in derivations/certificates.json; by nearest cube "
-        f"vertex in t: {c['uncertified_by_nearest_vertex']}); {len(c['relaxed'])} of them are proved with the bounds relaxed to "
-        f"[(1 - {eps}) mu, 1/((1 - {eps}) mu)], a weaker statement"
-    )
-    return verdict_from(
-        f"{kind}-certified",
-        section,
-        title,
-        "transmission factors in [mu, 1/mu] throughout the cube, 0 < mu < 1",
-        f"{c['certified']} boxes of (mu, t) certified: M - mu^2 I and mu^-2 I - M positive definite (leading minors > 0), "
-        f"M = J^-1 J^-T; {len(c['refuted'])} refuted, {len(c['undecided'])} undecided, {len(c['relaxed'])} relaxed",
-        holds=c["holds"] and not c["refuted"],
-        proved_on=proved if not c["refuted"] else None,
-        method="certified",
-        evidence=(
-            f"branch and bound ({RECORD}) over (mu, t), p = p_min(mu) + t (p_max(mu) - p_min(mu)), t in [0, 1]^3, restricted "
-            f"to t_x <= t_y <= t_z (permutation symmetry); {c['mu_cells']} initial mu cells, centred form in mu; "
-            f"{c['boxes_processed']} boxes processed, depth {c['depth']}. The cube's formula is taken per mu cell (Proposition 1: "
-            "cut at mu = 1/2; the Corollary: the Q- bound above the certified enclosure of mu*, the R- bound below it, the larger of "
-            "the two on the cell holding it). The bound is attained at Q+ (and Q-), so boxes "
-            "touching them cannot be decided strictly; a box is refuted when its centre or a Q vertex in it certainly violates the bounds"
-        ),
-    )
 
 
 # --------------------------------------------------------------------------- Section 5.2 from the certified extremes

@@ -9,6 +9,8 @@ box for strategies 2 and 3). Table 3 is compared with it, Table 4 and Section 6 
 from it, and generated/strategies.py prints its formulas for the runtime. Every transmission
 range comes from `ranges` (a search over the whole box), never from the vertices the paper
 names; the test suite checks the same statements by brute force over Hypothesis-drawn mu.
+Propositions 1-2 and the Corollary are proved by the certificates read in `certified`; the searches
+here are their second line of evidence.
 """
 
 from __future__ import annotations
@@ -19,8 +21,8 @@ from functools import cache
 import numpy as np
 import sympy as sp
 
+from . import certified, cube, dexterity, jacobian, printed, ranges
 from . import critical_points as cp
-from . import cube, dexterity, jacobian, printed, ranges
 from . import global_indices as gi
 from .claims import Claim, check_equal, compare, definition, rounds_to, text, verdict_from
 from .codegen import Function, Module
@@ -299,39 +301,35 @@ def _proposition_claims() -> Iterator[Claim]:
         okc &= jl >= m * (1 - tolerance) and jh <= (1 / m) * (1 + tolerance) and cl >= jl - tolerance and ch <= jh + tolerance
         rowsc.append(f"{m}: W_rho [{jl:.6f}, {jh:.6f}], cube [{cl:.6f}, {ch:.6f}]")
     sampling = f"{ranges.SEARCH}; mu in {MU_GRID[0]}..{MU_GRID[-1]} ({len(MU_GRID)} values)"
-    yield verdict_from(
+    yield certified.proposition_claim(
         "prop1",
         SECTION_CUBE,
         "Proposition 1: bounds [mu, 1/mu] at Q+, Q- hold throughout the cube with those vertices (and vice versa)",
         "if mu(p) in [mu, 1/mu] at Q+, Q- then throughout W_p with vertices Q+, Q- (and vice versa)",
-        "transmission factors over the cube [p(Q-), p(Q+)]^3 of the Q-axis technique",
-        holds=ok1,
-        method="numeric",
-        evidence=f"{sampling}; range over each cube: " + "; ".join(rows1) + ". The converse holds since Q+, Q- are vertices of the cube",
+        ok1,
+        f"transmission factors over the cube [p(Q-), p(Q+)]^3 of the Q-axis technique, {sampling}; range over each cube: "
+        + "; ".join(rows1)
+        + ". The converse holds since Q+, Q- are vertices of the cube",
     )
-    yield verdict_from(
+    yield certified.proposition_claim(
         "prop2",
         SECTION_CUBE,
         "Proposition 2: the largest cube in W_rho(Q+, Q-) has vertices Q*+ and Q-, p(Q*+) = rho(Q+) - 1",
         "largest cube enclosed in W_rho has vertices Q*+ in [Q+Q-] and Q-, p(Q*+) = rho(Q+) - 1",
-        f"the largest cube in [rho_min, rho_max]^3 has p_min = {text(largest[0])}, p_max = {text(largest[1])} (cube.largest_cube)",
-        holds=ok2,
-        method="numeric",
-        evidence=(
-            f"the derived largest cube of the Q-axis joint limits against the vertices p(Q-), rho(Q+) - 1 (within 1e-12), and the "
-            f"joint values it spans ({sampling}) inside the limits, leaving them when grown by {GROWTH:g} at either end: "
-            + "; ".join(rows2) + ". Placements off the diagonal are checked in the tests"
-        ),
+        ok2,
+        f"the largest cube in [rho_min, rho_max]^3 has p_min = {text(largest[0])}, p_max = {text(largest[1])} (cube.largest_cube): "
+        f"the derived largest cube of the Q-axis joint limits against the vertices p(Q-), rho(Q+) - 1 (within 1e-12), and the "
+        f"joint values it spans ({sampling}) inside the limits, leaving them when grown by {GROWTH:g} at either end: "
+        + "; ".join(rows2)
+        + ". Placements off the diagonal are checked in the tests",
     )
-    yield verdict_from(
+    yield certified.proposition_claim(
         "corollary",
         SECTION_CUBE,
         "Corollary: bounds satisfied within W_rho(Q+, Q-) hold within the cube with vertices Q*+, Q-",
         "if [mu, 1/mu] holds in W_rho(Q+, Q-) then in W_p(Q*+, Q-), p(Q*+) = rho(Q+) - 1",
-        "strategy 3's W_rho (limits of (36)) and its largest cube",
-        holds=okc,
-        method="numeric",
-        evidence=f"{sampling}: " + "; ".join(rowsc),
+        okc,
+        f"strategy 3's W_rho (limits of (36)) and its largest cube, {sampling}: " + "; ".join(rowsc),
     )
 
 
@@ -462,7 +460,9 @@ def _software_limit_claim() -> Claim:
         evidence=(
             f"the joint sum at the vertex Q+ ({text(software_limit())} at the Q point of joint value r); J-Space1 cut by the plane: "
             f"{found.how}. Not general: for mu = 1/4 the same limit leaves assembly margin {float(small_margin):.4f} <= 0 "
-            "(singular points remain); the runtime finds the remedy failing below mu ~ 0.293"
+            "(singular points remain); the runtime finds the remedy failing below mu ~ 0.293. Not certified here: the "
+            "singularity-freeness under the limit is (claim sec6-singularity-certified); the range of mu over the joint box cut by "
+            "the plane rests on the search above, with no enclosure of its extremes"
         ),
     )
 

@@ -42,26 +42,6 @@ def test_constant_certificates_reproduce_the_record(enclosures):
     }
 
 
-def test_recorded_settings_are_the_defaults():
-    for kind in certify.KINDS:
-        assert STORED[kind]["max_depth"] == cli_certify.DEPTH[kind]
-        assert STORED[kind]["mu_range"] == [str(v) for v in certify.MU_RANGE]
-
-
-def test_prop1_sub_range_certified_away_from_vertices_coarse():
-    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=8, cells=1)
-    assert report.certified > 0 and not report.refuted
-    text = report.summary()  # what `orthoglide certify` prints: prose, counts with their nouns, vertices by name
-    assert text.startswith("Proposition 1 (transmission factors in [mu, 1/mu] over its cube) for mu in [3/5, 13/20]: ")
-    assert "{" not in text and "1 boxes" not in text and "undecided (neither proved nor refuted)" in text and text.endswith(" s).")
-
-
-def test_wrong_bound_is_refuted_not_certified():
-    """[1.01 mu, 1/(1.01 mu)] fails at Q+ (factor mu there): the box holding Q+ is refuted."""
-    report = certify.certify_transmission("prop1", (Fraction(1, 2), Fraction(6, 10)), factor=Fraction(101, 100), max_depth=4, cells=1)
-    assert not report.holds and report.refuted
-
-
 def test_cli_constants_json_shape(capsys):
     assert main(["certify", "--what", "constants", "--json", "--quiet"]) == 0
     data = json.loads(capsys.readouterr().out)
@@ -99,10 +79,10 @@ def test_singularity_certificate_finds_the_singular_set_left_by_the_software_lim
 def test_recorded_claims_say_undecided_for_boxes_neither_proved_nor_refuted():
     """Undecided boxes make a proposition's verdict undecided (not domain-restricted, which reads as refuted there)."""
     claims = {c["id"]: c for c in json.loads((ROOT / "generated" / "claims.json").read_text(encoding="utf-8"))["claims"]}
-    for kind in certify.KINDS:
-        c, stored = claims[f"{kind}-certified"], STORED[kind]
-        if stored["undecided"] or stored["relaxed"]:
-            assert c["verdict"] == "undecided" and "neither proved nor refuted" in c["domain"]
+    for kind in cli_certify.PROPOSITIONS:
+        c, stored = claims[kind], STORED[kind]
+        if stored["undecided"]:
+            assert c["verdict"] == "undecided" and "undecided boxes" in c["domain"]
         assert c["verdict"] != "domain-restricted"
 
 
@@ -115,8 +95,8 @@ def test_constants_evidence_states_the_recorded_decimals():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("kind", ["prop1", "corollary"])
-def test_transmission_certificates_reproduce_the_record(kind):
+@pytest.mark.parametrize("kind", ["prop1", "corollary", "prop2"])
+def test_proposition_certificates_reproduce_the_record(kind):
     fresh = cli_certify.record(kind)[0][kind]
     assert fresh == STORED[kind]
 

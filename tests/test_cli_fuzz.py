@@ -2,7 +2,7 @@
 line on stderr naming the argument, never a traceback; exit 0 prints no NaN; pinned outputs are deterministic.
 
 Every run happens in a fresh temporary folder (so that --out and --record write nowhere else), with the slow
-interval searches of `certify` (prop1, corollary) left out: only its argument handling is fuzzed here.
+interval searches of `certify` (prop1, corollary, prop2) left out: only its argument handling is fuzzed here.
 """
 
 import contextlib
@@ -115,8 +115,8 @@ def named(key, line):
 _real_record = cli_certify.record
 
 
-def _fast_record(what, quiet=True):
-    """certify's record without the slow interval searches of prop1 and corollary."""
+def _fast_record(what, quiet=True, mu_range=None):
+    """certify's record without the slow interval searches of the propositions."""
     return _real_record(what if what in ("constants", "singularity") else "constants", quiet)
 
 
@@ -202,7 +202,7 @@ def test_a_long_value_is_cut_in_the_message():
     for argv in (["ik", "9" * 5000, "0", "0"], ["certify", "--what", "x" * 5000], ["ik", "0", "0", "0", "--bogus" + "y" * 5000],
                  ["sensitivity", "--offset", "1", "--joints", "x" * 5000]):
         _, _, err, _ = check(argv)
-        assert len(err) <= 200 and "..." in err, err
+        assert len(err.split(" (choose from ")[0]) <= 200 and "..." in err, err  # argparse's list of the valid choices aside
 
 
 def test_names_are_found_as_words_only():

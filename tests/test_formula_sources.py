@@ -31,6 +31,9 @@ ALLOWED = {
     ("certify/matrices.py", "clipped_joint"): "the range [0, sqrt(largest margin)] of s over a box",
     ("certify/spectra.py", "frobenius"): "the Frobenius norm, sqrt of a sum of squares",
     ("certify/taylor.py", "sqrt"): "the Taylor rule of sqrt: value, derivatives and remainder",
+    ("certify/gradient.py", "sqrt"): "forward-mode differentiation: the chain rule d sqrt(v) = dv / (2 sqrt(v))",
+    ("certify/transmission.py", "_basis"): "the orthonormal basis (1,1,1)/sqrt3, (1,-1,0)/sqrt2, (1,1,-2)/sqrt6 in which the Schur complements are taken",
+    ("certify/transmission.py", "_semidefinite"): "Weyl's bound on a 2x2 ball matrix: the least eigenvalue of its midpoints less the norm of its radii",
 }
 
 

@@ -40,7 +40,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         argv = sys.argv[1:] if argv is None else list(argv)
         args = parser(argv).parse_args(argv)
-        args.run(args)
+        status = args.run(args)  # None, or an exit status (certify --check: 1 when a certificate fails)
         sys.stdout.flush()  # a write error of buffered output shows here, not at exit
     except (UsageError, OrthoglideError) as exc:
         print(f"orthoglide: error: {exc}", file=sys.stderr)
@@ -56,7 +56,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(("\n" if sys.stderr.isatty() else "") + "orthoglide: interrupted", file=sys.stderr)  # off the progress bar's line
         return 130
-    return 0
+    return int(status or 0)
 
 
 def _discard_stdout() -> None:

@@ -51,13 +51,14 @@ def command(sub: Any, name: str, summary: str, *, units: str, examples: Sequence
                           formatter_class=argparse.RawDescriptionHelpFormatter)
 
 
-def runs(p: Parser, run: Callable[[argparse.Namespace], None], **names: str) -> None:
+def runs(p: Parser, run: Callable[[argparse.Namespace], int | None], **names: str) -> None:
     """Set the subcommand's work: within it, the runtime's messages name each argument by its flag (--mu for mu),
-    and the API's arguments that no flag gives by `names` (what gives them: design="design of --cube and --mu")."""
+    and the API's arguments that no flag gives by `names` (what gives them: design="design of --cube and --mu").
+    `run` returns None or an exit status."""
 
-    def labelled_run(args: argparse.Namespace) -> None:
+    def labelled_run(args: argparse.Namespace) -> int | None:
         with labelled(p.flags | names):
-            run(args)
+            return run(args)
 
     p.set_defaults(run=labelled_run)
 
