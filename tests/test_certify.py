@@ -10,6 +10,8 @@ import mpmath
 import pytest
 
 from orthoglide_sym import certify
+from orthoglide_sym.certify import transmission
+from orthoglide_sym.certify.boxes import Box
 from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 from orthoglide_sym.constants import value
@@ -104,25 +106,53 @@ def test_proposition_certificates_reproduce_the_record(kind):
 # ---- what a certificate must not claim: undecided boxes, boxes flint cannot evaluate, a Newton step without a root
 
 
-def test_a_report_with_an_undecided_box_does_not_hold():
-    """Prop. 1 on mu in [0.6, 0.65] to depth 3: every box touching Q+ or Q- is left undecided (none relaxed, none refuted)."""
-    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=3, cells=1)
-    assert report.undecided and not report.relaxed and not report.refuted
-    assert report.holds is False and report.as_dict()["holds"] is False
+def test_a_search_with_undecided_boxes_does_not_hold():
+    """Proposition 1 on mu in [3/5, 13/20], four bisections deep: some boxes are closed, the ones holding Q+ or Q-
+    are not (none refuted). The record says it does not hold, lists them, and its check finds them uncovered."""
+    mu = (Fraction(3, 5), Fraction(13, 20))
+    search = certify.certify_transmission("prop1", mu, max_depth=4)
+    assert search.leaves and search.undecided and not search.refuted
+    section = transmission.record("prop1", mu, 4, search)
+    assert section["holds"] is False and len(section["undecided"]) == len(search.undecided)
+    assert section["certified"] == len(search.leaves)
+    assert transmission.check("prop1", section).startswith("prop1: no leaf covers")
 
 
-def test_a_box_whose_matrix_cannot_be_enclosed_is_undecided(monkeypatch):
-    """Where flint cannot enclose M = J^-1 J^-T (a p box that crosses the cylinders: a square root of a ball holding
-    negatives, or a series denominator holding 0), `gram` gives None; such a box is neither proved nor refuted:
-    undecided, never certified. The failure is made to happen on every box of a range that certifies otherwise."""
-    from orthoglide_sym.certify import transmission as tr
-    from orthoglide_sym.certify.balls import ball
+def test_a_failure_of_the_arithmetic_proves_nothing(monkeypatch):
+    """Where flint cannot evaluate a test's matrix (a series denominator or a square root's argument holding 0:
+    ValueError, ArithmeticError), the test fails: no test proves the box, which the search leaves undecided."""
+    mu = (Fraction(3, 5), Fraction(13, 20))
+    box = Box((mu, (Fraction(0), Fraction(1, 8)), (Fraction(1, 8), Fraction(1, 4)), (Fraction(1, 4), Fraction(3, 8))))
 
-    assert tr.gram(tuple(ball(Fraction(1, 2), Fraction(9, 10)) for _ in range(3))) is None
-    monkeypatch.setattr(tr, "gram", lambda p: None)
-    report = certify.certify_transmission("prop1", (Fraction(6, 10), Fraction(65, 100)), max_depth=0, cells=1)
-    assert (report.processed, report.certified, len(report.undecided) + len(report.relaxed), report.refuted) == (1, 0, 1, [])
-    assert report.holds is False
+    def unevaluable(*args):
+        raise ValueError("a series denominator whose enclosure holds 0")
+
+    monkeypatch.setattr(transmission, "_matrix", unevaluable)
+    assert not any(transmission.run_test("prop1_upper", side, box, test) for side in transmission.SIDES for test in transmission.TESTS)
+    search = certify.certify_transmission("prop1", mu, max_depth=0)
+    assert (len(search.leaves), len(search.undecided), search.refuted) == (0, 1, [])
+
+
+def test_an_indefinite_2x2_matrix_is_not_semidefinite():
+    """[[1, 2], [2, 1]] has the eigenvalues 3 and -1: its diagonal is positive, its determinant -3 is not."""
+    import flint
+
+    assert not transmission._semidefinite([flint.arb(1), flint.arb(2), flint.arb(2), flint.arb(1)])
+    assert transmission._semidefinite([flint.arb(2), flint.arb(1), flint.arb(1), flint.arb(2)])
+
+
+def test_the_lemma_of_proposition_2_needs_every_interval_to_hold_zero():
+    """A recorded lemma leaf of Proposition 2 passes its test; moved to l_z > 0, where [l_z, l_z + s*] misses 0 and the
+    lemma says nothing, the same test fails."""
+    from orthoglide_sym.certify import largest_cube
+    from orthoglide_sym.certify.leaves import box_from_json
+
+    section = STORED["prop2"]
+    leaf = box_from_json(section["leaves"][section["closed_by"].index("lemma")], 4, "prop2 lemma leaf")
+    name = largest_cube.branch(leaf.bounds[0])
+    (lo, hi) = leaf.bounds[3]
+    moved = Box(leaf.bounds[:3] + ((Fraction(1, 100), Fraction(1, 100) + hi - lo),))
+    assert largest_cube.run_test(name, leaf, "lemma") and not largest_cube.run_test(name, moved, "lemma")
 
 
 def test_an_undecided_singularity_box_is_not_regular():
@@ -159,11 +189,3 @@ def test_interval_newton_refuses_an_interval_without_a_root():
             _newton(lambda x: x - flint.arb("0.499"), "0.5")
     finally:
         flint.ctx.prec = old
-
-
-@pytest.mark.parametrize("kind", certify.KINDS)
-def test_prop1_and_the_corollary_reproduce_the_recorded_certificates(kind):
-    """The branch and bound rerun at the recorded settings gives derivations/certificates.json, box for box (about 10 s
-    for both): the record the claims prop1-certified and corollary-certified are computed from is what the code proves."""
-    report = certify.certify_transmission(kind, max_depth=cli_certify.DEPTH[kind])
-    assert report.as_dict() == STORED[kind]

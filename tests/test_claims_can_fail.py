@@ -135,6 +135,19 @@ def test_singularity_claim_needs_a_proved_singular_point(fresh, tmp_path):
     assert "strategy 1: undecided" in claim.derived
 
 
+@pytest.mark.parametrize("change", [dict(holds=False, undecided=[["0", "1"]] * 4), dict(undecided=[["0", "1"]] * 4), dict(certified=0)])
+def test_a_proposition_with_undecided_boxes_is_not_confirmed(fresh, tmp_path, change):
+    """Proposition 1 from a certificate that leaves boxes undecided (or says so only in part, or counts no leaf):
+    undecided, never confirmed, though the sampling agrees."""
+    data = json.loads(certified.SOURCE.read_text(encoding="utf-8"))
+    data["prop1"] |= change
+    scratch = tmp_path / "certificates.json"
+    scratch.write_text(json.dumps(data), encoding="utf-8")
+    fresh.setattr(certified, "SOURCE", scratch)
+    claim = certified.proposition_claim("prop1", "5.3", "Proposition 1", "printed", True, "sampled")
+    assert recorded("prop1")["verdict"] == "confirmed" and claim.verdict == "undecided"
+
+
 def test_definitions_are_recorded_as_definitions():
     for claim_id in ("eq35", "eq37"):
         c = recorded(claim_id)

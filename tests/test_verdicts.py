@@ -36,7 +36,7 @@ PINNED = {
     "eq7-parametrisation":         ("confirmed", "symbolic"),
     "eq7-interval":                ("confirmed", "symbolic"),
     "eq7-monotone":                ("confirmed", "symbolic"),
-    "eq7-inverse":                 ("confirmed", "numeric"),
+    "eq7-inverse":                 ("confirmed", "symbolic"),
     "table1":                      ("erratum", "symbolic"),
     "eq5-checked":                 ("confirmed", "symbolic"),
     # Section 4.1
@@ -61,7 +61,7 @@ PINNED = {
     # Section 5.1
     "eq17":                        ("confirmed", "symbolic"),
     "eq19":                        ("confirmed", "symbolic"),
-    "eq18":                        ("confirmed", "numeric"),
+    "eq18":                        ("confirmed", "symbolic"),
     "eq20":                        ("confirmed", "symbolic"),
     "eq20-ranges":                 ("erratum", "symbolic"),
     "eq21":                        ("erratum", "symbolic"),
@@ -89,7 +89,7 @@ PINNED = {
     "eq33":                        ("confirmed", "symbolic"),
     "eq31-condition":              ("erratum", "numeric"),
     "eq32":                        ("domain-restricted", "numeric"),
-    "eq34":                        ("confirmed", "numeric"),
+    "eq34":                        ("confirmed", "symbolic"),
     "eq35":                        ("definition", "definition"),
     "eq36a":                       ("confirmed", "numeric"),
     "eq36b":                       ("confirmed", "numeric"),
@@ -100,9 +100,9 @@ PINNED = {
     "eq39":                        ("confirmed", "symbolic"),
     "sec5.3-threshold":            ("confirmed", "symbolic"),
     "sec5.3-strategy2-0.54":       ("confirmed", "numeric"),
-    "prop1":                       ("confirmed", "numeric"),
-    "prop2":                       ("confirmed", "numeric"),
-    "corollary":                   ("confirmed", "numeric"),
+    "prop1":                       ("confirmed", "certified"),
+    "prop2":                       ("confirmed", "certified"),
+    "corollary":                   ("confirmed", "certified"),
     "table3":                      ("confirmed", "numeric"),
     # Section 6
     "sec6-J-Space0":               ("confirmed", "numeric"),
@@ -118,6 +118,11 @@ PINNED = {
     "sec6-12-percent":             ("confirmed", "symbolic"),
     "sec6-range-shrinks":          ("confirmed", "numeric"),
     "sec6-pareto":                 ("domain-restricted", "numeric"),
+    # Section 5.3
+    "certificate-congruence":      ("confirmed", "symbolic"),
+    "certificate-symmetry":        ("confirmed", "symbolic"),
+    "certificate-scaling":         ("confirmed", "symbolic"),
+    "certificate-largest-cube":    ("confirmed", "symbolic"),
     # Section 4.3
     "sec4.3-transmission-factors": ("confirmed", "symbolic"),
     "sec4.3-kernel":               ("confirmed", "numeric"),
@@ -129,9 +134,6 @@ PINNED = {
     "sec6-encoder-offset":         ("not-reproduced", "numeric"),
     # Section 5.2
     "constants-certified":         ("confirmed", "certified"),
-    # Section 5.3
-    "prop1-certified":             ("undecided", "certified"),
-    "corollary-certified":         ("undecided", "certified"),
     # Section 6
     "sec6-singularity-certified":  ("confirmed", "certified"),
     # Section 5.2
