@@ -10,6 +10,8 @@ import mpmath
 import pytest
 
 from orthoglide_sym import certify
+from orthoglide_sym.certify import transmission
+from orthoglide_sym.certify.boxes import Box
 from orthoglide_sym.cli import certify as cli_certify
 from orthoglide_sym.cli import main
 from orthoglide_sym.constants import value
@@ -99,3 +101,91 @@ def test_constants_evidence_states_the_recorded_decimals():
 def test_proposition_certificates_reproduce_the_record(kind):
     fresh = cli_certify.record(kind)[0][kind]
     assert fresh == STORED[kind]
+
+
+# ---- what a certificate must not claim: undecided boxes, boxes flint cannot evaluate, a Newton step without a root
+
+
+def test_a_search_with_undecided_boxes_does_not_hold():
+    """Proposition 1 on mu in [3/5, 13/20], four bisections deep: some boxes are closed, the ones holding Q+ or Q-
+    are not (none refuted). The record says it does not hold, lists them, and its check finds them uncovered."""
+    mu = (Fraction(3, 5), Fraction(13, 20))
+    search = certify.certify_transmission("prop1", mu, max_depth=4)
+    assert search.leaves and search.undecided and not search.refuted
+    section = transmission.record("prop1", mu, 4, search)
+    assert section["holds"] is False and len(section["undecided"]) == len(search.undecided)
+    assert section["certified"] == len(search.leaves)
+    assert transmission.check("prop1", section).startswith("prop1: no leaf covers")
+
+
+def test_a_failure_of_the_arithmetic_proves_nothing(monkeypatch):
+    """Where flint cannot evaluate a test's matrix (a series denominator or a square root's argument holding 0:
+    ValueError, ArithmeticError), the test fails: no test proves the box, which the search leaves undecided."""
+    mu = (Fraction(3, 5), Fraction(13, 20))
+    box = Box((mu, (Fraction(0), Fraction(1, 8)), (Fraction(1, 8), Fraction(1, 4)), (Fraction(1, 4), Fraction(3, 8))))
+
+    def unevaluable(*args):
+        raise ValueError("a series denominator whose enclosure holds 0")
+
+    monkeypatch.setattr(transmission, "_matrix", unevaluable)
+    assert not any(transmission.run_test("prop1_upper", side, box, test) for side in transmission.SIDES for test in transmission.TESTS)
+    search = certify.certify_transmission("prop1", mu, max_depth=0)
+    assert (len(search.leaves), len(search.undecided), search.refuted) == (0, 1, [])
+
+
+def test_an_indefinite_2x2_matrix_is_not_semidefinite():
+    """[[1, 2], [2, 1]] has the eigenvalues 3 and -1: its diagonal is positive, its determinant -3 is not."""
+    import flint
+
+    assert not transmission._semidefinite([flint.arb(1), flint.arb(2), flint.arb(2), flint.arb(1)])
+    assert transmission._semidefinite([flint.arb(2), flint.arb(1), flint.arb(1), flint.arb(2)])
+
+
+def test_the_lemma_of_proposition_2_needs_every_interval_to_hold_zero():
+    """A recorded lemma leaf of Proposition 2 passes its test; moved to l_z > 0, where [l_z, l_z + s*] misses 0 and the
+    lemma says nothing, the same test fails."""
+    from orthoglide_sym.certify import largest_cube
+    from orthoglide_sym.certify.leaves import box_from_json
+
+    section = STORED["prop2"]
+    leaf = box_from_json(section["leaves"][section["closed_by"].index("lemma")], 4, "prop2 lemma leaf")
+    name = largest_cube.branch(leaf.bounds[0])
+    (lo, hi) = leaf.bounds[3]
+    moved = Box(leaf.bounds[:3] + ((Fraction(1, 100), Fraction(1, 100) + hi - lo),))
+    assert largest_cube.run_test(name, leaf, "lemma") and not largest_cube.run_test(name, moved, "lemma")
+
+
+def test_an_undecided_singularity_box_is_not_regular():
+    """[1, r]^3 with r just below sqrt(3/2): G < 1 on it (its largest value, at the corner (r, r, r), is 1 - 6e-15), but
+    no box at depth 18 encloses G below 1 there, and no point proves G > 1. Undecided: neither regular nor singular."""
+    r = Fraction(122474487139158, 10**14)
+    assert r * r < Fraction(3, 2)
+    report = certify.certify_singularity_free("tangent", Fraction(1), r)
+    assert report.undecided > 0 and report.singular_point is None
+    assert report.regular is False and report.as_dict()["regular"] is False
+
+
+def test_interval_newton_refuses_a_slope_enclosing_zero():
+    import flint
+
+    from orthoglide_sym.certify.constants import _newton
+
+    old, flint.ctx.prec = flint.ctx.prec, 256
+    try:
+        with pytest.raises(ArithmeticError, match="uniqueness not proved"):  # a double root: f' = 0 at it
+            _newton(lambda x: (x - flint.arb("0.5")) ** 2, "0.5")
+    finally:
+        flint.ctx.prec = old
+
+
+def test_interval_newton_refuses_an_interval_without_a_root():
+    import flint
+
+    from orthoglide_sym.certify.constants import _newton
+
+    old, flint.ctx.prec = flint.ctx.prec, 256
+    try:
+        with pytest.raises(ArithmeticError, match="no root proved"):  # the root 0.499 lies outside [0.5 +- 1e-6]
+            _newton(lambda x: x - flint.arb("0.499"), "0.5")
+    finally:
+        flint.ctx.prec = old

@@ -8,6 +8,7 @@ everywhere, mu_min above rho_RQ), while below rho_RQ the oracle exhibits the sho
 
 import json
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -20,6 +21,7 @@ from orthoglide_sym.constants import value
 from orthoglide_sym.errors import InputError
 
 from . import bruteforce as bf
+from . import mp_model
 
 RHO_RQ = float(value("rho_RQ"))
 SQRT_3_2 = np.sqrt(1.5)
@@ -94,6 +96,21 @@ def test_runtime_indices_equal_a_dense_brute_force_across_the_switches_to_1e_9()
         assert abs(r.mu_max - oracle.high.value) <= 1e-9 * oracle.high.value, (lo, hi, r.mu_max, oracle.high.value)
 
 
+def test_runtime_indices_just_below_the_switch_to_q_minus_to_1e_9():
+    """mu_min moves from an interior dip of the edge (lo, lo, t) to the vertex Q- as rho_min grows past about 0.2398
+    (claim eq27). Just below the switch, located here by bisecting the brute force's stratum, the dip wins by less
+    than one zoom stencil resolves: the search must keep refining it although it starts behind Q- (a candidate dropped
+    as soon as it is behind is 1e-7 off 1e-6 below the switch)."""
+    hi, (below, above) = 1.22, (0.2390, 0.2405)
+    for _ in range(30):
+        mid = (below + above) / 2
+        below, above = (mid, above) if bf.joint_box_extremes(mid, hi, resolution=24).low.stratum == "edge" else (below, mid)
+    lows = below - np.geomspace(1e-8, 1e-6, 6)
+    for lo, r in zip(lows, indices.global_indices(lows, hi)):
+        oracle = bf.joint_box_extremes(lo, hi, resolution=24).low
+        assert oracle.stratum == "edge" and abs(r.mu_min - oracle.value) <= 1e-9, (lo, r.mu_min, oracle.value)
+
+
 @settings(max_examples=15)
 @given(st.floats(0.02, 0.99), st.floats(1.005, 1.2245))
 def test_runtime_indices_match_the_oracle_anywhere_in_the_rectangle(lo, hi):
@@ -162,9 +179,15 @@ def test_meaningless_limits_are_refused(lo, hi, words):
 
 
 def test_indices_command_json(capsys):
+    """J-Space_3 as printed: mu_min at Q-, the Q-axis vertex; mu_max at R-, the edge point with two joints at 0.4472,
+    both against the 50-digit model of eq. (1) (mu_max 2.0000507: the printed 0.4472 is below 1/sqrt(5))."""
     assert main(["indices", "--rho-min", "0.4472", "--rho-max", "1.1785", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data["critical_min"] == "Q-" and data["mu_max"] == pytest.approx(2.0000507, rel=1e-6)
+    with mpmath.workdps(50):
+        at_q = mp_model.singular_values((mpmath.mpf("0.4472"),) * 3)
+        at_r = mp_model.singular_values(mp_model.r_point(mpmath.mpf("0.4472")))
+    assert (data["critical_min"], data["critical_max"]) == ("Q-", "R-")
+    assert data["mu_min"] == pytest.approx(float(1 / at_q[0]), rel=1e-13) and data["mu_max"] == pytest.approx(float(1 / at_r[-1]), rel=1e-13)
     assert main(["indices", "--rho-min", "0.4", "--rho-max", "1.3", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["singular"] is True and data["mu_max"] is None
