@@ -159,6 +159,9 @@ def test_a_record_that_says_undecided_fails(small_record, tmp_path):
         lambda d: d["prop1"]["leaves"][0].__setitem__(0, ["x", "1/3"]),
         lambda d: d["corollary"]["closed_by"].__setitem__(0, "guess/corner"),
         lambda d: d["prop2"]["closed_by"].__setitem__(0, "trust"),
+        lambda d: d["prop1"].__setitem__("leaves", 5),
+        lambda d: d["prop1"].__setitem__("mu_range", list(reversed(d["prop1"]["mu_range"]))),
+        lambda d: d["corollary"].__setitem__("mu_range", "1/2"),
     ],
 )
 def test_a_malformed_record_fails_in_one_line(small_record, tmp_path, change):
@@ -323,3 +326,19 @@ def test_uncovered_finds_the_hole():
     assert hole is not None and hole.bounds[0][0] >= Fraction(1, 2) and hole.bounds[1][0] >= Fraction(1, 2)
     corner = Box(((Fraction(1, 3), Fraction(1)), (Fraction(1, 3), Fraction(1))))
     assert uncovered(leaves + [corner], Box((unit, unit)), lambda b: True) is None
+
+
+@pytest.mark.parametrize(("mu_range", "status"), [(("1/1000000000", "1/1000"), 1), (("1/2", "51/100"), 0)])
+def test_a_search_exits_1_unless_it_proves_its_statement(mu_range, status):
+    """Below the certified domain boxes stay undecided: the search says so and exits 1, as --check does."""
+    run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "certify", "--what", "corollary", "--mu-min", mu_range[0], "--mu-max", mu_range[1],
+                          "--quiet", "--json"], capture_output=True, text=True, cwd=ROOT)
+    summary = json.loads(run.stdout)["corollary"]
+    assert run.returncode == status and summary["holds"] is (status == 0) and bool(summary["undecided"]) is (status == 1), run.stdout[-300:]
+
+
+@pytest.mark.parametrize("text", ["\u0661/2", "1_0/20", "1e-400", "0x1", "1/2/3"])
+def test_mu_range_reads_ascii_numbers_of_bounded_size(text):
+    run = subprocess.run([sys.executable, "-m", "orthoglide_sym", "certify", "--what", "prop2", "--mu-min", text, "--mu-max", "0.6", "--quiet"],
+                         capture_output=True, text=True, cwd=ROOT)
+    assert run.returncode == 2 and run.stderr.startswith("orthoglide: error: --mu-min") and run.stderr.count("\n") == 1 and not run.stdout, run.stderr

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from ..validate import show
 from . import largest_cube, transmission
 from .leaves import CertificateError
 
@@ -57,8 +58,13 @@ def check_record(record: Any) -> list[Checked]:
         section = record[name]
         if not isinstance(section, dict):
             raise CertificateError(f"{name}: expected an object")
+        if not isinstance(section.get("leaves"), list):
+            raise CertificateError(f"{name}: leaves must be a list of boxes, got {show(section.get('leaves'))}")
         start = time.perf_counter()
-        failure = _consistent(name, section) or run(section)
+        try:
+            failure = _consistent(name, section) or run(section)
+        except (ValueError, TypeError, KeyError, ArithmeticError) as exc:  # a hostile record: a reversed range, a wrong type
+            raise CertificateError(f"{name}: the record is malformed ({show(str(exc))})") from None
         mu = section.get("mu_range", ["?", "?"])
         leaves = len(section.get("leaves", []))
         out.append(Checked(name, failure, leaves, (str(mu[0]), str(mu[-1])), str(section.get("symmetry", "")), time.perf_counter() - start))

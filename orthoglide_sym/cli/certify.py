@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import re
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -135,6 +136,12 @@ def _check(args: argparse.Namespace) -> int:
     return 0 if holds else 1
 
 
+RATIONAL = re.compile(r"[+]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?(/[0-9]+)?")
+"""What --mu-min and --mu-max read: a decimal number or a fraction p/q, in ASCII digits."""
+MAX_DIGITS = 40
+"""The most digits of an end of the mu range (numerator and denominator, as a reduced fraction)."""
+
+
 def _mu_range(args: argparse.Namespace) -> tuple[Fraction, Fraction] | None:
     if args.mu_min is None and args.mu_max is None:
         return None
@@ -147,9 +154,14 @@ def _mu_range(args: argparse.Namespace) -> tuple[Fraction, Fraction] | None:
             values.append(default)
             continue
         try:
-            values.append(Fraction(text))
+            if not RATIONAL.fullmatch(text):  # ASCII digits only, as everywhere on the command line (Fraction reads '١' and '1_0')
+                raise ValueError(text)
+            value = Fraction(text)
         except (ValueError, ZeroDivisionError):
-            raise InputError(f"{option} must be a number or a fraction p/q, got {show(text)}") from None
+            raise InputError(f"{option} must be a number or a fraction p/q in ASCII digits, got {show(text)}") from None
+        if max(value.numerator, value.denominator) >= 10**MAX_DIGITS:
+            raise InputError(f"{option} takes at most {MAX_DIGITS} digits in its numerator and denominator, got {show(text)}")
+        values.append(value)
     if not 0 < values[0] < values[1] < 1:
         raise InputError(f"--mu-min and --mu-max must satisfy 0 < mu-min < mu-max < 1, got {show(values[0])} and {show(values[1])}")
     return values[0], values[1]
@@ -166,10 +178,11 @@ def run(args: argparse.Namespace) -> int:
     target = None if args.record in (None, "-") else output_file("--record", args.record)
     previous = {} if target is None or args.what == "all" else _existing_record(args.record, target)
     data, searches = record(args.what, args.quiet, mu_range)
+    status = 0 if all(data[kind].get("holds") is not False for kind, _ in searches) else 1  # 1: a box undecided or refuted
     certificate = leaves.dumps({**previous, **data}) + "\n"
     if args.record == "-":
         sys.stdout.write(certificate)
-        return 0
+        return status
     if target is not None:
         try:
             write_atomic(target, certificate)
@@ -182,9 +195,9 @@ def run(args: argparse.Namespace) -> int:
             for kind, search in searches:
                 data[kind]["seconds"] = round(search.seconds, 3)
             print(json.dumps(data, indent=2))
-        return 0
+        return status
     print(prose(data, searches))
-    return 0
+    return status
 
 
 def register(sub: Any) -> None:
@@ -203,7 +216,8 @@ def register(sub: Any) -> None:
         ],
     )
     p.add_argument("--what", choices=WHAT, default="all", help="what to certify (default all; sections: the switch points of (27), "
-                   "the branch conditions and the grid of certified indices, tens of minutes)")
+                   "the branch conditions and the grid of certified indices, tens of minutes); exit 1 when a proposition searched keeps a box "
+                   "undecided or refuted")
     p.add_argument("--mu-min", metavar="A", help="with --what prop1, corollary or prop2: the lower end of mu (a number or p/q)")
     p.add_argument("--mu-max", metavar="B", help="with --what prop1, corollary or prop2: the upper end of mu")
     p.add_argument("--json", action="store_true", help="print as JSON (constants: {name: {lower, upper}})")
