@@ -166,3 +166,22 @@ def test_cli_certify_prose_has_no_dict_repr_and_no_one_boxes(capsys):
     assert main(["certify", "--what", "singularity", "--quiet"]) == 0
     out = capsys.readouterr().out
     assert "{" not in out and "1 boxes" not in out and "The joint space of strategy 1 is singular" in out
+
+
+def test_an_excess_is_worded_as_proved_only_when_the_whole_enclosure_is_beyond_the_bound():
+    """Strategy 3's W_rho at mu in [0.4, 3] reaches mu_max in [3 + 2.95e-9, 3 + 3.43e-9]: proved beyond 3, not 'may exceed'."""
+    from types import SimpleNamespace
+
+    from orthoglide_sym.cli.certified import _excess
+
+    def space(lower, upper, name="mu_max"):
+        reach = upper - Fraction(3) if name == "mu_max" else Fraction(2, 5) - lower
+        return SimpleNamespace(exceeds_by={name: reach}, extremes={name: SimpleNamespace(lower=lower, upper=upper)})
+
+    bounds = {"mu_max": Fraction(3), "mu_min": Fraction(2, 5)}
+    beyond = _excess(space(Fraction(3) + Fraction(295, 10**11), Fraction(3) + Fraction(343, 10**11)), bounds)
+    assert beyond == "mu_max exceeds its bound (proved) by 2.9E-9 to 3.5E-9", beyond
+    straddling = _excess(space(Fraction(3) - Fraction(1, 10**12), Fraction(3) + Fraction(1, 10**12)), bounds)
+    assert straddling == "mu_max may exceed its bound by at most 1E-12", straddling
+    below = _excess(space(Fraction(2, 5) - Fraction(2, 10**9), Fraction(2, 5) - Fraction(1, 10**9), "mu_min"), bounds)
+    assert below == "mu_min exceeds its bound (proved) by 1E-9 to 2E-9", below

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
-from decimal import ROUND_CEILING, Decimal, localcontext
+from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal, localcontext
 from fractions import Fraction
 from typing import Any
 
@@ -54,10 +54,19 @@ def decimal(value: Fraction, upward: bool, places: int = DECIMALS) -> str:
 
 def scientific_up(value: Fraction, digits: int = 2) -> str:
     """value rounded up to `digits` significant digits, in scientific notation ("3.2E-17"); "0" for 0."""
+    return _scientific(value, digits, ROUND_CEILING)
+
+
+def scientific_down(value: Fraction, digits: int = 2) -> str:
+    """value rounded down to `digits` significant digits, in scientific notation; "0" for 0."""
+    return _scientific(value, digits, ROUND_FLOOR)
+
+
+def _scientific(value: Fraction, digits: int, rounding: str) -> str:
     if value == 0:
         return "0"
     with localcontext() as ctx:
-        ctx.prec, ctx.rounding = digits, ROUND_CEILING
+        ctx.prec, ctx.rounding = digits, rounding
         return f"{Decimal(value.numerator) / Decimal(value.denominator):E}"
 
 

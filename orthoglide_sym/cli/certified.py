@@ -34,10 +34,22 @@ def certified_indices(rho_min: float, rho_max: float, L: float) -> tuple[dict[st
     return data, lines
 
 
-def _excess(exceeds: dict[str, Any]) -> str:
-    from ..certify.balls import scientific_up
+def _excess(space: Any, bounds: dict[str, Any]) -> str:
+    """Each bound the set's enclosure reaches beyond: by at most how much, and by at least how much where the enclosure lies
+    wholly beyond it (then the excess is proved, not only possible)."""
+    from ..certify.balls import scientific_down, scientific_up
 
-    return ", ".join(f"{k} may exceed its bound by at most {'any amount' if v is None else scientific_up(v)}" for k, v in exceeds.items())
+    words = []
+    for k, v in space.exceeds_by.items():
+        e = space.extremes[k]
+        proved = bounds[k] - e.upper if k.endswith("_min") else e.lower - bounds[k]  # > 0: the whole enclosure is beyond the bound
+        if v is None:
+            words.append(f"{k} may exceed its bound by any amount")
+        elif proved > 0:
+            words.append(f"{k} exceeds its bound (proved) by {scientific_down(proved)} to {scientific_up(v)}")
+        else:
+            words.append(f"{k} may exceed its bound by at most {scientific_up(v)}")
+    return ", ".join(words)
 
 
 def _specified(extremes: dict[str, CertifiedExtreme]) -> str:
@@ -51,8 +63,8 @@ def _verdict(c: Any) -> str:
     if c.strict:
         return "the bounds hold strictly on the whole cube"
     if c.holds:
-        return f"the bounds hold on the whole cube up to binary64 rounding ({_excess(c.cube.exceeds_by)})"
-    return "the bounds are not proved on the whole cube: " + _excess(c.cube.exceeds_by)
+        return f"the bounds hold on the whole cube up to binary64 rounding ({_excess(c.cube, c.bounds)})"
+    return "the bounds are not proved on the whole cube: " + _excess(c.cube, c.bounds)
 
 
 def certified_design(design: Any) -> tuple[list[dict[str, Any]], list[str]]:
@@ -67,7 +79,7 @@ def certified_design(design: Any) -> tuple[list[dict[str, Any]], list[str]]:
         lines.append(f"  #{c.strategy} cube:  mu in {interval_text(cube['mu_min'])} ... {interval_text(cube['mu_max'])}{_specified(cube)}; {verdict}")
         regular = c.joint_space.singularity
         state = "regular" if regular and regular.regular else "singular" if regular and regular.singular_point else "undecided"
-        beyond = f"; beyond the bounds: {_excess(c.joint_space.exceeds_by)}" if c.joint_space.exceeds_by else ""
+        beyond = f"; beyond the bounds: {_excess(c.joint_space, c.bounds)}" if c.joint_space.exceeds_by else ""
         lines.append(f"     W_rho: mu in {interval_text(joint['mu_min'])} ... {interval_text(joint['mu_max'])}; {state}{beyond}")
         if c.limited is not None:
             limited = c.limited.extremes
