@@ -19,7 +19,7 @@ import numpy as np
 
 from . import criteria
 from .criteria import Criterion
-from .errors import InfeasibleDesignError
+from .errors import InfeasibleDesignError, InputError
 from .extremes import Box, search
 from .generated import global_indices as _gi
 from .generated import strategies as _gs
@@ -34,6 +34,9 @@ __all__ = ["design", "sweep", "criterion", "Design", "StrategyDesign", "Criterio
 STRATEGIES = (1, 2, 3)
 BISECTION_STEPS = 40
 SPEC_TOLERANCE = 1e-9
+LARGEST_UPPER_BOUND = 1e6
+"""The largest upper transmission bound designed (mu >= 1e-6): toward the singularity strategy 1's cube search loses
+accuracy (at mu_max = 1e6 its bound holds to 1e-10 relative, at 1e7 it is overshot by 2e-9)."""
 
 
 def meets(pairs: Sequence[tuple[Criterion, Box]]) -> list[bool]:
@@ -299,6 +302,11 @@ def scaled(strategy: int, u: Unit, r: _Ranges, cube: float) -> StrategyDesign:
 def designs(cubes: Sequence[float], specs: Sequence[Criterion], chosen: Sequence[int]) -> list[Design]:
     """The designs of checked cubes and specifications (pairs), in order; each distinct specification is designed once."""
     distinct = list(dict.fromkeys(specs))
+    for spec in distinct:
+        if spec.index == "transmission" and spec.high is not None and spec.high > LARGEST_UPPER_BOUND:
+            raise InputError(f"{spec.names}: the upper transmission bound (1/mu, or mu_max) must be at most {LARGEST_UPPER_BOUND:g}, so mu at "
+                             f"least {1 / LARGEST_UPPER_BOUND:g} (got {spec.high:.6g}); beyond it strategy 1's search no longer resolves "
+                             f"the bound to {SPEC_TOLERANCE:g}")
     table = units(distinct, chosen)
     found = dict(zip(distinct, zip(table, ranges(table))))
     return [Design(c, s, tuple(scaled(k, u, r, c) for k, u, r in zip(chosen, *found[s]))) for c, s in zip(cubes, specs)]

@@ -396,3 +396,13 @@ def test_a_bad_sweep_names_the_argument(given, words):
 def test_design_api_refuses_unknown_strategy():
     with pytest.raises(InputError, match="strategy"):
         dz.design(1.0, mu=0.5, strategy=0)
+
+
+def test_transmission_bounds_beyond_the_resolved_range_are_refused():
+    """At mu = 1e-7 strategy 1's cube overshot 1/mu by 2e-9 relative, silently; mu = 1e-6 is the smallest designed, and holds."""
+    with pytest.raises(InputError, match=r"^mu: the upper transmission bound .* at most 1e\+06"):
+        dz.design(200.0, mu=1e-7)
+    with pytest.raises(InputError, match=r"^mu_min and mu_max: "):
+        dz.design(200.0, mu_min=0.5, mu_max=1e8)
+    low, high = dz.design(200.0, mu=dz.LARGEST_UPPER_BOUND**-1, strategy=1).strategies[0].mu_cube
+    assert high <= dz.LARGEST_UPPER_BOUND * (1 + dz.SPEC_TOLERANCE) and low >= 1 / dz.LARGEST_UPPER_BOUND, (low, high)
