@@ -316,3 +316,13 @@ def test_pell_poses_refuse_the_same_zone_in_c(lib):
         except OrthoglideError as error:
             expected = next(code for code, e in chunks.ERRORS.items() if isinstance(error, e) and code != gc.SERIAL_SINGULARITY)
         assert status == expected and (status == gc.OUTSIDE_WORKSPACE) == (margin < 0)
+
+
+STRICT = ["-Wpedantic", "-Wshadow", "-Wdouble-promotion", "-Wconversion", "-Wstrict-prototypes", "-Wmissing-prototypes", "-Wcast-qual"]
+
+
+@pytest.mark.parametrize("source", ["orthoglide.c", "example.c"])
+def test_the_c_target_compiles_under_stricter_warnings(tmp_path, source):
+    """A controller's build may be stricter than ours: NAN is a float, so a conditional with a double needs (double)NAN."""
+    run = subprocess.run([COMPILER, *FLAGS, *STRICT, "-c", str(C_DIR / source), "-o", str(tmp_path / "out.o")], capture_output=True, text=True)
+    assert run.returncode == 0 and not run.stderr, run.stderr

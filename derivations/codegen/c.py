@@ -397,7 +397,7 @@ def _render_batch(module: CModule, program: Program, inner: str, needed: set[sp.
     k = 0
     for o in program.outputs:
         for i in range(len(o.values)):
-            lines.append(f"    {o.name}[{len(o.values)} * i + {i}] = fast != 0.0 ? {printer.doprint(reduced[k])} : NAN;")
+            lines.append(f"    {o.name}[{len(o.values)} * i + {i}] = fast != 0.0 ? {printer.doprint(reduced[k])} : (double)NAN;")
             k += 1
     lines.append("  }")
     first = program.outputs[0]
@@ -410,7 +410,7 @@ def _render_batch(module: CModule, program: Program, inner: str, needed: set[sp.
     lines.append(f"      if (status != {ok_name}) {{")
     for o in program.outputs:
         for i in range(len(o.values)):
-            lines.append(f"        {o.name}[{len(o.values)} * i + {i}] = NAN;")
+            lines.append(f"        {o.name}[{len(o.values)} * i + {i}] = (double)NAN;")
     lines.append(f"        if (first == {ok_name}) {{")
     lines.append("          first = status;")
     lines.append("        }")

@@ -780,9 +780,9 @@ int orthoglide_transmission_factors_batch(const double *p, const double *rho, si
     const double hi = (l0 > l1 ? l0 : l1);
     const double mid0 = (hi < l2 ? hi : l2);
     const double fast = (((size <= ORTHOGLIDE_LARGEST_DOUBLE)) & !(((size > ORTHOGLIDE_SCALE_RANGE) | (ORTHOGLIDE_SCALE_RANGE*size < 1))) & ((ORTHOGLIDE_SINGULAR_TOLERANCE*(tan2x + 1) < 1) & (ORTHOGLIDE_SINGULAR_TOLERANCE*(tan2y + 1) < 1) & (ORTHOGLIDE_SINGULAR_TOLERANCE*(tan2z + 1) < 1)) & !((fabs(num) < ORTHOGLIDE_CANCELLATION_LIMIT*num_scale)) & ((fabs(det) > ORTHOGLIDE_SINGULAR_TOLERANCE)) & !((sigma1 > ORTHOGLIDE_REPAIR_RATIO*sigma2_gap) & (16*s23 > 2*ORTHOGLIDE_REPAIR_RATIO*root23))) ? 1.0 : 0.0;  // a double: vectorises with the doubles
-    factors[3 * i + 0] = fast != 0.0 ? (lo < mid0 ? lo : mid0) : NAN;
-    factors[3 * i + 1] = fast != 0.0 ? (lo > mid0 ? lo : mid0) : NAN;
-    factors[3 * i + 2] = fast != 0.0 ? (hi > l2 ? hi : l2) : NAN;
+    factors[3 * i + 0] = fast != 0.0 ? (lo < mid0 ? lo : mid0) : (double)NAN;
+    factors[3 * i + 1] = fast != 0.0 ? (lo > mid0 ? lo : mid0) : (double)NAN;
+    factors[3 * i + 2] = fast != 0.0 ? (hi > l2 ? hi : l2) : (double)NAN;
   }
   // the marked points by the single-point function
   int first = ORTHOGLIDE_OK;
@@ -790,9 +790,9 @@ int orthoglide_transmission_factors_batch(const double *p, const double *rho, si
     if (isnan(factors[3 * i])) {
       const int status = orthoglide_transmission_factors_point(p + 3 * i, rho + 3 * i, factors + 3 * i);
       if (status != ORTHOGLIDE_OK) {
-        factors[3 * i + 0] = NAN;
-        factors[3 * i + 1] = NAN;
-        factors[3 * i + 2] = NAN;
+        factors[3 * i + 0] = (double)NAN;
+        factors[3 * i + 1] = (double)NAN;
+        factors[3 * i + 2] = (double)NAN;
         if (first == ORTHOGLIDE_OK) {
           first = status;
         }
