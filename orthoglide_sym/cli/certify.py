@@ -225,5 +225,6 @@ def register(sub: Any) -> None:
     p.add_argument("--record", metavar="FILE", help="also write the deterministic certificate (no timings) to FILE (a regular file, "
                    "replaced whole; with a single --what, that entry of the existing record FILE is replaced); '-' prints it instead "
                    "of the summary")
-    p.add_argument("--check", metavar="FILE", help="re-verify the certificates recorded in FILE without searching: exit 0 if all hold, 1 if not")
+    p.add_argument("--check", metavar="FILE", help="re-verify the leaves of Propositions 1-2 and the Corollary recorded in FILE without searching (the other "
+                   "entries are not re-checked): exit 0 if all hold, 1 if not")
     runs(p, run)
