@@ -159,6 +159,19 @@ FAMILY_OF_BRANCH = {"S-": "face-", "R-": "edge-", "Q-": "Q-", "Q+": "Q+"}  # the
 DIGITS = 30
 
 
+def _places(value: F, up: bool, places: int = 8) -> str:
+    """`value` to `places` decimals, rounded up or down (an enclosure shown shorter stays an enclosure)."""
+    scaled = value * 10**places
+    n = -((-scaled.numerator) // scaled.denominator) if up else scaled.numerator // scaled.denominator
+    sign, digits = ("-" if n < 0 else ""), str(abs(n)).rjust(places + 1, "0")
+    return f"{sign}{digits[:-places]}.{digits[-places:]}"
+
+
+def _shown(enclosure: dict) -> str:
+    """'[lower, upper]' of a recorded enclosure to 8 decimals, rounded outward."""
+    return f"[{_places(F(enclosure['lower']), up=False)}, {_places(F(enclosure['upper']), up=True)}]"
+
+
 def _mp(x: object) -> mpmath.mpf:
     q = F(str(x))
     return mpmath.mpf(q.numerator) / q.denominator
@@ -475,8 +488,8 @@ def _symmetric_claim(entries: list[dict]) -> Claim:
         binds = near and (binding_low if _mp(mu) >= star else F(low["lower"]) > mu)
         ok &= within and binds
         rows.append(
-            f"mu = {mu}: W_rho of (36) has mu_min in [{float(F(low['lower'])):.8f}, {float(F(low['upper'])):.8f}] ({low['family']}), "
-            f"mu_max <= {float(F(high['upper'])):.8f} ({high['family']}): within [mu, 1/mu] {within}, {pair} binding {binds}"
+            f"mu = {mu}: W_rho of (36) has mu_min in {_shown(low)} ({low['family']}), "
+            f"mu_max <= {_places(F(high['upper']), up=True)} ({high['family']}): within [mu, 1/mu] {within}, {pair} binding {binds}"
         )
     return verdict_from(
         "eq36-certified",
@@ -505,7 +518,7 @@ def _strategy2_claim(entries: list[dict]) -> Claim:
         within = high["upper"] is not None and F(high["upper"]) <= 1 / mu + F(1, 10**9) and F(e["mu_min"]["lower"]) >= mu - F(1, 10**9)
         expected_exceeds = _mp(mu) < star
         ok &= exceeds if expected_exceeds else within
-        rows.append(f"mu = {mu}: mu(W_rho) up to [{float(F(high['lower'])):.8f}, {float(F(high['upper'])):.8f}] vs 1/mu = {float(1 / mu):.8f}")
+        rows.append(f"mu = {mu}: mu(W_rho) up to {_shown(high)} vs 1/mu = {float(1 / mu):.8f}")
     return verdict_from(
         "sec5.3-strategy2-certified",
         "5.3",

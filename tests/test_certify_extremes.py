@@ -5,6 +5,7 @@ brute-force oracle tests/bruteforce.py (numpy.linalg.svd on sampled and refined 
 import json
 import math
 from fractions import Fraction
+from pathlib import Path
 
 import mpmath
 import pytest
@@ -185,3 +186,16 @@ def test_an_excess_is_worded_as_proved_only_when_the_whole_enclosure_is_beyond_t
     assert straddling == "mu_max may exceed its bound by at most 1E-12", straddling
     below = _excess(space(Fraction(2, 5) - Fraction(2, 10**9), Fraction(2, 5) - Fraction(1, 10**9), "mu_min"), bounds)
     assert below == "mu_min exceeds its bound (proved) by 1E-9 to 2E-9", below
+
+
+def test_claims_show_recorded_enclosures_rounded_outward():
+    """eq36-certified printed 'mu_max <= 3.33333333' at mu = 3/10, where the certified upper end is 3.333333333333335."""
+    from derivations.certified import _places, _shown
+
+    assert _places(Fraction(10, 3), up=True) == "3.33333334" and _places(Fraction(10, 3), up=False) == "3.33333333"
+    assert _places(Fraction(-10, 3), up=True) == "-3.33333333" and _places(Fraction(1, 2), up=True) == "0.50000000"
+    assert _shown({"lower": "0.55", "upper": "0.55"}) == "[0.55000000, 0.55000000]"
+    assert _shown({"lower": "0.429894245", "upper": "0.4298942451"}) == "[0.42989424, 0.42989425]"
+    claim = next(c for c in json.loads((Path(__file__).resolve().parent.parent / "generated" / "claims.json").read_text())["claims"]
+                 if c["id"] == "eq36-certified")
+    assert "mu = 3/10: " in claim["derived"] and "mu_max <= 3.33333334 " in claim["derived"], claim["derived"][:200]
